@@ -1,0 +1,82 @@
+"""Entry point of the ``bogie`` command: mounts one typer module per command.
+
+Errors are mapped to exit codes here and only here: :class:`bogie_cli.errors.BogieError`
+subclasses print one paragraph to stderr (no traceback) and exit with their ``exit_code``
+(2 for bad input, 3 for a diverged simulation).
+"""
+
+from __future__ import annotations
+
+import importlib
+import importlib.util
+import sys
+
+import typer
+
+from bogie_cli.errors import BogieError
+
+#: Command modules in ``bogie_cli.cli``, each with ``register(app)``; listed in help order.
+COMMAND_MODULES = (
+    "simulate",
+    "validate",
+    "schema",
+    "inspect",
+    "report",
+    "stability",
+    "contact",
+    "creep",
+    "wear",
+    "optimize",
+    "gsa",
+)
+
+app = typer.Typer(
+    name="bogie",
+    help="Railway vehicle (bogie) dynamics design studies. SI units inside.",
+    no_args_is_help=True,
+    add_completion=False,
+    pretty_exceptions_enable=False,
+)
+
+
+@app.callback()
+def _root() -> None:
+    """Railway vehicle (bogie) dynamics design studies."""
+
+
+def _mount_commands() -> None:
+    for name in COMMAND_MODULES:
+        module_name = f"bogie_cli.cli.{name}"
+        if importlib.util.find_spec(module_name) is None:
+            continue
+        importlib.import_module(module_name).register(app)
+
+
+_mount_commands()
+
+
+def run(argv: list[str] | None = None) -> None:
+    """Run the CLI, turning :class:`BogieError` into a message and an exit code."""
+    try:
+        # With standalone_mode=False click returns the code of ``typer.Exit`` instead of exiting.
+        returned = app(args=argv, standalone_mode=False)
+    except BogieError as error:
+        typer.echo(f"bogie: {error}", err=True)
+        sys.exit(error.exit_code)
+    except SystemExit:
+        raise
+    except KeyboardInterrupt:
+        typer.echo("bogie: interrupted", err=True)
+        sys.exit(130)
+    except Exception as error:  # click usage errors arrive here with standalone_mode=False
+        import click
+
+        if isinstance(error, click.exceptions.ClickException):
+            error.show()
+            sys.exit(2 if isinstance(error, click.exceptions.UsageError) else error.exit_code)
+        raise
+    sys.exit(returned if isinstance(returned, int) else 0)
+
+
+if __name__ == "__main__":
+    run()

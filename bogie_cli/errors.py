@@ -1,0 +1,74 @@
+"""Exception classes of bogie, mapped to exit codes in one place (``cli.main``).
+
+Library code raises these; only the CLI turns them into messages and exit codes.
+"""
+
+from __future__ import annotations
+
+
+class BogieError(Exception):
+    """Base class of all errors that bogie reports to a user without a traceback."""
+
+    exit_code = 1
+
+
+class InputError(BogieError):
+    """Malformed or physically impossible input (exit code 2).
+
+    Parameters
+    ----------
+    message : str
+        What was expected, in words a user understands.
+    file : str or None
+        The file the bad value came from.
+    field : str or None
+        Dotted path of the offending field inside that file (e.g. ``vehicle.carbody.mass``).
+    """
+
+    exit_code = 2
+
+    def __init__(self, message: str, file: str | None = None, field: str | None = None):
+        self.message = message
+        self.file = None if file is None else str(file)
+        self.field = field
+        super().__init__(self.format())
+
+    def format(self) -> str:
+        """One paragraph naming the file, the field and what was expected."""
+        where = []
+        if self.file:
+            where.append(f"in file '{self.file}'")
+        if self.field:
+            where.append(f"at field '{self.field}'")
+        prefix = ("Invalid input " + ", ".join(where) + ": ") if where else "Invalid input: "
+        return prefix + self.message
+
+
+class ProfileError(InputError):
+    """A wheel or rail profile file that cannot be read or is not a usable profile."""
+
+
+class ResultFileError(InputError):
+    """A results file that is missing, unreadable or of the wrong type or version."""
+
+
+class SimulationDiverged(BogieError):
+    """A simulation left its physical range (NaN, runaway displacement, wheel climb).
+
+    Studies catch this and record the design as failed; ``bogie simulate`` writes a result
+    file with ``status = "failed"`` and exits with code 3.
+
+    Parameters
+    ----------
+    reason : str
+        Why the run was stopped, e.g. ``"lateral displacement of wheelset 2 exceeded 0.05 m"``.
+    time : float
+        Simulated time at which the run was stopped [s].
+    """
+
+    exit_code = 3
+
+    def __init__(self, reason: str, time: float = float("nan")):
+        self.reason = reason
+        self.time = time
+        super().__init__(f"simulation diverged at t = {time:.4f} s: {reason}")

@@ -1,0 +1,1 @@
+"""bogie_cli.studies"""
