@@ -1,0 +1,222 @@
+"""Scenario schema: a vehicle on a track at a speed, with solver and post-processing settings.
+
+A scenario YAML names (relative path) or embeds a vehicle and a track::
+
+    name: tangent_200kmh
+    vehicle: vehicles/manchester_passenger.yaml
+    track: tracks/tangent_erri_low.yaml
+    speed: 55.556          # [m/s]
+    distance: 2000.0       # [m]  (or duration [s])
+    seed: 1
+    solver: {method: rk4, time_step: 5.0e-4, output_rate: 200.0}
+    post: {safety: {vehicle_category: passenger}}
+
+Loading (``load_scenario``) resolves the file references into one merged document first, then
+applies dotted-path overrides, then validates; so ``--set vehicle.primary.lateral.damping=2e3``
+works whether the vehicle was embedded or referenced.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any, Literal
+
+from pydantic import Field, model_validator
+
+from bogie_cli.config.base import StrictModel, quantity
+from bogie_cli.config.solver import SolverConfig
+from bogie_cli.config.track import TrackConfig
+from bogie_cli.config.vehicle import VehicleConfig
+from bogie_cli.errors import InputError
+from bogie_cli.io.yaml_files import apply_overrides, dump_yaml, load_yaml, validate_model
+
+
+class ComfortSettings(StrictModel):
+    """Ride-comfort post-processing settings (EN 12299, ISO 2631-1, Sperling)."""
+
+    block_duration: float = quantity(
+        5.0, units="s", gt=0, description="Length of the RMS blocks of EN 12299 N_MV"
+    )
+    percentile: float = quantity(
+        95.0, units="%", gt=0, le=100, description="Percentile of the block RMS values for N_MV"
+    )
+
+
+class SafetySettings(StrictModel):
+    """Running-safety post-processing settings (EN 14363 as in thesis Eq. 6-12)."""
+
+    vehicle_category: Literal["passenger", "freight"] = Field(
+        "passenger",
+        description="Prud'homme factor: passenger/locomotive K1 = 1, freight 0.85 [1]",
+    )
+    hunting_frequency: float | None = quantity(
+        None,
+        units="Hz",
+        gt=0,
+        description="Centre of the stability band-pass (f0 +- 2 Hz); None estimates it from the "
+        "spectrum of the track shift force",
+    )
+    low_pass_frequency: float = quantity(
+        20.0, units="Hz", gt=0, description="Low-pass cut-off for track shift force and Y/Q"
+    )
+
+
+class WearSettings(StrictModel):
+    """Wear post-processing settings (thesis Eq. 13-16)."""
+
+    wear_coefficient: float = quantity(
+        1.0e-4,
+        units="1",
+        gt=0,
+        description="Archard dimensionless wear coefficient k (mild regime order of magnitude)",
+    )
+    hardness: float = quantity(
+        2.6e9, units="Pa", gt=0, description="Wheel material hardness H (about 260 HB)"
+    )
+
+
+class PostSettings(StrictModel):
+    """Post-processing settings shared by all metrics."""
+
+    settle_distance: float = quantity(
+        0.0,
+        units="m",
+        ge=0,
+        description="Initial distance excluded from the metrics, to drop the start-up transient",
+    )
+    comfort: ComfortSettings = ComfortSettings()
+    safety: SafetySettings = SafetySettings()
+    wear: WearSettings = WearSettings()
+
+
+class ScenarioConfig(StrictModel):
+    """A validated scenario: vehicle, track, speed, run length, solver, seed and post settings."""
+
+    name: str = Field("scenario", description="Short name used in reports and study tables")
+    description: str = Field("", description="Free text")
+    vehicle: VehicleConfig
+    track: TrackConfig
+    speed: float = quantity(..., units="m/s", gt=0, description="Constant vehicle speed")
+    distance: float | None = quantity(
+        None, units="m", gt=0, description="Distance to run (give this or duration)"
+    )
+    duration: float | None = quantity(
+        None, units="s", gt=0, description="Time to run (give this or distance)"
+    )
+    seed: int = Field(0, ge=0, description="Seed of every random draw in the run [1]")
+    solver: SolverConfig = SolverConfig()
+    post: PostSettings = PostSettings()
+
+    @model_validator(mode="after")
+    def _one_run_length(self) -> ScenarioConfig:
+        if (self.distance is None) == (self.duration is None):
+            raise ValueError("give exactly one of 'distance' [m] or 'duration' [s]")
+        return self
+
+    @property
+    def run_duration(self) -> float:
+        """Simulated time [s]."""
+        return self.duration if self.duration is not None else self.distance / self.speed
+
+    @property
+    def run_distance(self) -> float:
+        """Distance covered [m]."""
+        return self.distance if self.distance is not None else self.duration * self.speed
+
+
+@dataclass(frozen=True)
+class LoadedScenario:
+    """A scenario after loading: the validated config and its provenance.
+
+    Attributes
+    ----------
+    config : ScenarioConfig
+        The validated scenario.
+    document : dict
+        The merged document (vehicle and track embedded, overrides applied) that was validated.
+    source : Path or None
+        The scenario file.
+    base_dir : Path
+        Folder against which relative paths inside the scenario (measured irregularities,
+        profiles) are resolved.
+    """
+
+    config: ScenarioConfig
+    document: dict[str, Any]
+    source: Path | None
+    base_dir: Path
+
+    @property
+    def text(self) -> str:
+        """The normalised validated scenario as YAML text (stored in every result file)."""
+        return dump_yaml(self.config.model_dump(mode="json"))
+
+
+def _embed(document: dict[str, Any], key: str, base_dir: Path, scenario_file: Path | None) -> Path:
+    """Replace a file reference under ``key`` by the referenced mapping; return its folder."""
+    reference = document.get(key)
+    if not isinstance(reference, str):
+        return base_dir
+    path = (base_dir / reference).resolve()
+    if not path.exists():
+        raise InputError(
+            f"the {key} file '{reference}' does not exist (looked for {path}).",
+            file=str(scenario_file) if scenario_file else None,
+            field=key,
+        )
+    embedded = load_yaml(path)
+    if key in embedded and isinstance(embedded[key], dict) and len(embedded) == 1:
+        embedded = embedded[key]  # a file whose only key is `vehicle:` or `track:`
+    # Validate the referenced file on its own first, so an error names that file.
+    model = VehicleConfig if key == "vehicle" else TrackConfig
+    validate_model(model, embedded, file=path)
+    document[key] = embedded
+    return path.parent
+
+
+def resolve_document(path: str | Path) -> tuple[dict[str, Any], Path, Path]:
+    """Load a scenario file and embed its vehicle and track files.
+
+    Returns
+    -------
+    document : dict
+        Merged scenario document.
+    base_dir : Path
+        Folder of the scenario file.
+    track_dir : Path
+        Folder of the track file (relative paths inside the track resolve against it).
+    """
+    path = Path(path)
+    document = load_yaml(path)
+    base_dir = path.resolve().parent
+    _embed(document, "vehicle", base_dir, path)
+    track_dir = _embed(document, "track", base_dir, path)
+    return document, base_dir, track_dir
+
+
+def load_scenario(
+    path: str | Path, overrides: dict[str, Any] | None = None, seed: int | None = None
+) -> LoadedScenario:
+    """Load, merge, override and validate a scenario file.
+
+    Parameters
+    ----------
+    path : str or Path
+        Scenario YAML file.
+    overrides : dict, optional
+        Dotted-path overrides in SI units, applied to the merged document.
+    seed : int, optional
+        Replaces the scenario's seed (studies give each design its own seed).
+
+    Raises
+    ------
+    InputError
+        Missing or malformed files, unknown keys, out-of-range values.
+    """
+    document, base_dir, track_dir = resolve_document(path)
+    merged = apply_overrides(document, dict(overrides or {}), file=str(path))
+    if seed is not None:
+        merged["seed"] = int(seed)
+    config = validate_model(ScenarioConfig, merged, file=path)
+    return LoadedScenario(config=config, document=merged, source=Path(path), base_dir=track_dir)
