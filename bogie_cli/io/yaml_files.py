@@ -83,6 +83,12 @@ def parse_override(text: str) -> tuple[str, Any]:
         value = yaml.safe_load(raw) if raw.strip() else ""
     except yaml.YAMLError:
         value = raw
+    if isinstance(value, str):
+        # YAML 1.1 reads "2e3" as text; a shell user means the number.
+        try:
+            value = float(value)
+        except ValueError:
+            pass
     return path, value
 
 
