@@ -1,0 +1,30 @@
+"""Solver settings: integration method, time step, output rate and divergence limits."""
+
+from __future__ import annotations
+
+from typing import Literal
+
+from pydantic import Field
+
+from bogie_cli.config.base import StrictModel, quantity
+
+
+class SolverConfig(StrictModel):
+    """Time integration settings of one simulation.
+
+    The default fixed-step RK4 with 5e-4 s is stable for model A at all speeds from 5 m/s up
+    (the stiffest terms are the creep damping 2 f22/(V m) at low speed and the primary
+    longitudinal stiffness), as in the thesis, which integrates with a fixed step.
+    """
+
+    method: Literal["rk4"] = Field(
+        "rk4", description="Integration method: fixed-step classical Runge-Kutta (rk4)"
+    )
+    time_step: float = quantity(5.0e-4, units="s", gt=0, le=0.01,
+                                description="Fixed integration time step")
+    output_rate: float = quantity(200.0, units="Hz", gt=0,
+                                  description="Sample rate of the stored time histories")
+    max_lateral_displacement: float = quantity(
+        0.05, units="m", gt=0,
+        description="Divergence limit: largest lateral wheelset displacement relative to the track",
+    )

@@ -1,0 +1,233 @@
+"""Vehicle schema: model A (26-DOF one-car vehicle, thesis Fig. 1) and the single wheelset.
+
+Field tree follows a vehicle data sheet: body blocks (``carbody``, ``bogie_frame``,
+``wheelset``), ``geometry``, ``primary`` and ``secondary`` suspension, and the wheel-rail
+``contact`` block. ``model`` selects the preset (a pydantic discriminated union).
+
+Defaults are the Manchester benchmark vehicle 1 (passenger), REFERENCES.md section 1.1.
+
+Decisions documented here
+-------------------------
+* Primary vertical stiffness: 1220 kN/m per axle box. Source A (a full 3-D parameter set)
+  gives 1220 kN/m; source B (TTB-2D) gives 1200 kN/m inside a 2-D reduction that doubles other
+  values. The primary paper (Iwnicki 1998) was not available; we keep the 3-D source, whose other
+  values all agree with B, and note that the two differ by 1.6 %, which moves the bogie bounce
+  frequency by 0.8 % and is inside any tolerance we test.
+* Kalker creep coefficients (thesis section 3.3; Kalker's linear theory f11 = G c^2 C11,
+  f22 = G c^2 C22, f23 = G c^3 C23, f33 = G c^4 C33, c = sqrt(a b)). Hertz ellipse of S1002 on
+  UIC60 at the tape circle: longitudinal curvature sum A = 1/(2 r0) = 1.087 1/m; lateral: rail
+  crown R = 0.300 m (UIC60 head, REFERENCES 4.2) against the concave S1002 tread, whose radius
+  at the tape circle is 1/(2 CB) = 0.3194 m (CB of section B of the S1002 polynomial,
+  REFERENCES 4.1), B = (1/0.300 - 1/0.3194)/2 = 0.101 1/m. Static wheel load of vehicle 1:
+  Q0 = (32000 + 2 x 2615 + 4 x 1813) x 9.81 / 8 = 54.5 kN. E* = G/(1 - nu) with G = 82 GPa,
+  nu = 0.28. cos(theta) = (A - B)/(A + B) = 0.830, theta = 33.9 deg, Hertz m, n = 2.470, 0.522
+  (REFERENCES 3.2 table, linear interpolation), so a = 3.51 mm (rolling direction), b = 16.6 mm,
+  a/b = 0.21, c = 7.62 mm. Kalker's table at nu = 0.28 (REFERENCES 3.1, interpolated at
+  a/b = 0.21): C11 = 3.503, C22 = 2.648, C23 = 0.634. Hence f11 = 16.7 MN, f22 = 12.6 MN,
+  f23 = 23.0 kN m. C33 is not in REFERENCES; C33 = 1.0 is an assumed order-of-magnitude value
+  [U], f33 = 277 N m^2 (the spin moment is a second-order effect on the dynamics).
+  The result is sensitive to the rail crown radius assumed at the contact point; treat the
+  defaults as typical, and set measured or tabulated values where they matter.
+* Conicity 0.2 is a typical equivalent conicity of new S1002 on UIC60 1:40 at 3 mm amplitude
+  (EN 15302 case E1 gives 0.188 at 3 mm, REFERENCES "EN 15302 equivalent conicity cases").
+* The carbody floor height (1.2 m) and the flange clearance/stiffness are not part of the
+  benchmark; they are assumed typical values.
+"""
+
+from __future__ import annotations
+
+from typing import Annotated, Any, Literal
+
+from pydantic import Field, RootModel
+
+from bogie_cli.config.base import StrictModel, quantity
+
+
+class SpringDamper(StrictModel):
+    """Linear spring and viscous damper acting in parallel along one direction."""
+
+    stiffness: float = quantity(0.0, units="N/m", ge=0, description="Spring stiffness")
+    damping: float = quantity(0.0, units="N s/m", ge=0, description="Viscous damping coefficient")
+
+
+def _sd(k: float, c: float) -> Any:
+    return Field(default_factory=lambda: SpringDamper(stiffness=k, damping=c))
+
+
+class PrimarySuspension(StrictModel):
+    """Primary suspension per axle box (two per wheelset)."""
+
+    longitudinal: SpringDamper = _sd(31391e3, 15e3)
+    lateral: SpringDamper = _sd(3884e3, 2e3)
+    vertical: SpringDamper = _sd(1220e3, 4e3)
+
+
+class SecondarySuspension(StrictModel):
+    """Secondary suspension per side of each bogie (two per bogie)."""
+
+    longitudinal: SpringDamper = _sd(160e3, 0.0)
+    lateral: SpringDamper = _sd(160e3, 32e3)
+    vertical: SpringDamper = _sd(430e3, 20e3)
+    yaw_stiffness: float = quantity(10.5e3, units="N m/rad", ge=0,
+                                    description="Secondary bending (yaw) stiffness per side")
+    anti_roll_stiffness: float = quantity(940e3, units="N m/rad", ge=0,
+                                          description="Anti-roll bar stiffness per bogie")
+
+
+class CarbodyConfig(StrictModel):
+    """Car body rigid-body data."""
+
+    mass: float = quantity(32000.0, units="kg", gt=0, description="Car body mass")
+    roll_inertia: float = quantity(56800.0, units="kg m^2", gt=0, description="Roll inertia Ixx")
+    pitch_inertia: float = quantity(1.97e6, units="kg m^2", gt=0, description="Pitch inertia Iyy")
+    yaw_inertia: float = quantity(1.97e6, units="kg m^2", gt=0, description="Yaw inertia Izz")
+    cg_height: float = quantity(1.8, units="m", gt=0, description="Centre of gravity above rail")
+
+
+class BogieFrameConfig(StrictModel):
+    """Bogie frame rigid-body data."""
+
+    mass: float = quantity(2615.0, units="kg", gt=0, description="Bogie frame mass")
+    roll_inertia: float = quantity(1722.0, units="kg m^2", gt=0, description="Roll inertia Ixx")
+    pitch_inertia: float = quantity(1476.0, units="kg m^2", gt=0, description="Pitch inertia Iyy")
+    yaw_inertia: float = quantity(3067.0, units="kg m^2", gt=0, description="Yaw inertia Izz")
+    cg_height: float = quantity(0.6, units="m", gt=0, description="Centre of gravity above rail")
+
+
+class WheelsetBodyConfig(StrictModel):
+    """Wheelset rigid-body data (its centre is at the rolling radius above the rail)."""
+
+    mass: float = quantity(1813.0, units="kg", gt=0, description="Wheelset mass")
+    roll_inertia: float = quantity(1120.0, units="kg m^2", gt=0, description="Roll inertia Ixx")
+    pitch_inertia: float = quantity(112.0, units="kg m^2", gt=0,
+                                    description="Spin (pitch) inertia Iyy")
+    yaw_inertia: float = quantity(1120.0, units="kg m^2", gt=0, description="Yaw inertia Izz")
+
+
+class GeometryConfig(StrictModel):
+    """Suspension and body geometry of model A."""
+
+    half_wheelbase: float = quantity(1.28, units="m", gt=0, description="Half bogie wheelbase a")
+    half_bogie_distance: float = quantity(9.5, units="m", gt=0,
+                                          description="Half distance between bogie centres")
+    primary_half_spacing: float = quantity(1.0, units="m", gt=0,
+                                           description="Half lateral spacing of primary springs")
+    secondary_half_spacing: float = quantity(
+        1.0, units="m", gt=0, description="Half lateral spacing of secondary springs")
+    secondary_height: float = quantity(0.8275, units="m", gt=0,
+                                       description="Height of the secondary suspension above rail")
+    primary_height: float = quantity(0.46, units="m", gt=0,
+                                     description="Height of the primary suspension above rail")
+    floor_height: float = quantity(1.2, units="m", gt=0,
+                                   description="Car body floor height above rail (assumed)")
+
+
+class ContactConfig(StrictModel):
+    """Conical wheel-rail contact with Kalker linear creep and heuristic saturation."""
+
+    conicity: float = quantity(0.2, units="1", gt=0, le=1.0, description="Equivalent conicity")
+    rolling_radius: float = quantity(0.46, units="m", gt=0, description="Nominal rolling radius r0")
+    half_contact_distance: float = quantity(
+        0.75, units="m", gt=0, description="Half lateral distance between contact points b")
+    creep_law: Literal["linear", "shen_hedrick_elkins", "vermeulen_johnson"] = Field(
+        "shen_hedrick_elkins",
+        description="Tangential law: Kalker linear, or saturated by Shen-Hedrick-Elkins or "
+        "Vermeulen-Johnson")
+    friction_coefficient: float = quantity(0.3, units="1", gt=0, le=1.0,
+                                           description="Wheel-rail friction coefficient")
+    creep_coefficient_longitudinal: float = quantity(
+        16.7e6, units="N", gt=0, description="Kalker coefficient f11")
+    creep_coefficient_lateral: float = quantity(
+        12.6e6, units="N", gt=0, description="Kalker coefficient f22")
+    creep_coefficient_spin_lateral: float = quantity(
+        23.0e3, units="N m", ge=0, description="Kalker coefficient f23")
+    creep_coefficient_spin: float = quantity(277.0, units="N m^2", ge=0,
+                                             description="Kalker coefficient f33")
+    gravitational_stiffness: bool = Field(
+        True, description="Include the lateral components of the normal forces")
+    spin_creep: bool = Field(True, description="Include spin creepage")
+    normal_contact: Literal["rigid", "elastic"] = Field(
+        "rigid",
+        description="rigid: wheelset roll and height follow the rails (thesis Eq. 1); "
+        "elastic: Hertzian penetration law for vertical and roll (single wheelset only)")
+    hertz_coefficient: float = quantity(
+        9.19e10, units="N/m^1.5", gt=0,
+        description="Hertz constant C in N = C delta^1.5 (from the CONTACT Hertz check case, "
+        "REFERENCES 3.2: 82 kN at 0.09266 mm approach)")
+
+    class Flange(StrictModel):
+        """Flange contact as a stiff lateral spring beyond the clearance."""
+
+        clearance: float = quantity(0.0075, units="m", gt=0,
+                                    description="Lateral flange clearance")
+        stiffness: float = quantity(2.0e7, units="N/m", ge=0,
+                                    description="Lateral flange contact stiffness")
+
+    flange: Flange = Field(default_factory=Flange)
+
+
+class ModelAConfig(StrictModel):
+    """Model A: car body and two bogie frames (6 DOF each), four 2-DOF wheelsets: 26 DOF."""
+
+    model: Literal["model_a"] = "model_a"
+    name: str = Field("manchester_passenger", description="Vehicle name")
+    carbody: CarbodyConfig = Field(default_factory=CarbodyConfig)
+    bogie_frame: BogieFrameConfig = Field(default_factory=BogieFrameConfig)
+    wheelset: WheelsetBodyConfig = Field(default_factory=WheelsetBodyConfig)
+    geometry: GeometryConfig = Field(default_factory=GeometryConfig)
+    primary: PrimarySuspension = Field(default_factory=PrimarySuspension)
+    secondary: SecondarySuspension = Field(default_factory=SecondarySuspension)
+    contact: ContactConfig = Field(default_factory=ContactConfig)
+
+
+class RestraintConfig(StrictModel):
+    """Springs from the wheelset centre to a fixed frame (the restrained benchmark)."""
+
+    lateral_stiffness: float = quantity(1.0e6, units="N/m", ge=0,
+                                        description="Lateral restraint stiffness k_y")
+    yaw_stiffness: float = quantity(1.0e6, units="N m/rad", ge=0,
+                                    description="Yaw restraint stiffness k_psi")
+    lateral_damping: float = quantity(0.0, units="N s/m", ge=0,
+                                      description="Lateral restraint damping")
+    yaw_damping: float = quantity(0.0, units="N m s/rad", ge=0,
+                                  description="Yaw restraint damping")
+
+
+class WheelsetConfig(StrictModel):
+    """Single wheelset (Paper B), restrained (benchmark), on primary suspension, or free.
+
+    ``support``: ``restrained`` = springs ``restraint.*`` to a fixed frame; ``primary`` = primary
+    suspension (``primary.*``, per axle box) to a frame that is fixed (``frame: fixed``) or
+    follows the track irregularities (``frame: track_following``); ``free`` = no springs.
+    """
+
+    model: Literal["wheelset"] = "wheelset"
+    name: str = Field("single_wheelset", description="Vehicle name")
+    wheelset: WheelsetBodyConfig = Field(default_factory=WheelsetBodyConfig)
+    support: Literal["restrained", "primary", "free"] = Field(
+        "primary", description="How the wheelset is held")
+    frame: Literal["fixed", "track_following"] = Field(
+        "fixed", description="Motion of the frame the primary suspension is attached to")
+    restraint: RestraintConfig = Field(default_factory=RestraintConfig)
+    primary: PrimarySuspension = Field(default_factory=PrimarySuspension)
+    primary_half_spacing: float = quantity(1.0, units="m", gt=0,
+                                           description="Half lateral spacing of primary springs")
+    static_axle_load: float = quantity(
+        109.1e3, units="N", gt=0,
+        description="Vertical axle load on the rails, wheelset weight included (default: "
+        "Manchester vehicle 1, 44482 kg x 9.81 / 4)")
+    contact: ContactConfig = Field(default_factory=ContactConfig)
+
+
+VehicleUnion = Annotated[ModelAConfig | WheelsetConfig, Field(discriminator="model")]
+
+
+class VehicleConfig(RootModel[VehicleUnion]):
+    """A vehicle: ``model: model_a`` or ``model: wheelset`` (attributes delegate to the model)."""
+
+    model_config = {"frozen": True}
+
+    def __getattr__(self, name: str) -> Any:
+        if name.startswith("_") or name == "root":
+            raise AttributeError(name)
+        return getattr(self.root, name)
