@@ -1,0 +1,169 @@
+"""``bogie gsa`` (alias ``bogie sensitivity``): global sensitivity analysis commands.
+
+    bogie gsa STUDY.yaml -o gsa.h5 [-j N] [--scheduler local|dask|tcp://...]  # one machine
+    bogie gsa all STUDY.yaml -o gsa.h5                                # the same, explicit
+    bogie gsa plan STUDY.yaml -o plan.h5
+    bogie gsa run plan.h5 --shard I/N -o part_I.h5
+    bogie gsa merge part_*.h5 -o runs.h5 [--plan plan.h5]
+    bogie gsa analyze runs.h5 -o gsa.h5
+    bogie gsa top gsa.h5 --k K [--output NAME]
+
+A thin shell over :mod:`bogie_cli.studies.gsa_files` and :mod:`bogie_cli.studies.gsa`.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import typer
+from typer.core import TyperGroup
+
+
+class _DefaultToAll(TyperGroup):
+    """Treat ``bogie gsa STUDY.yaml ...`` as ``bogie gsa all STUDY.yaml ...``."""
+
+    def parse_args(self, ctx, args):
+        if args and args[0] not in self.commands and not args[0].startswith("-"):
+            args = ["all", *args]
+        return super().parse_args(ctx, args)
+
+
+gsa_app = typer.Typer(
+    cls=_DefaultToAll,
+    no_args_is_help=True,
+    help="Global sensitivity analysis (M-DRM, Sobol', Morris). `bogie gsa STUDY.yaml -o gsa.h5` "
+    "runs plan, run, merge and analyze on one machine.",
+)
+
+
+def _print_results(results: dict, runs: int | None = None) -> None:
+    for label, result in results.items():
+        if label.startswith("_"):
+            continue
+        typer.echo(f"{label}: mean {result['mean']:.6g}, variance {result['variance']:.6g}")
+        ranking = result["ranking"]
+        names = list(result.get("names", []))
+        for name in ranking[:10]:
+            typer.echo(f"  {name}: " + _index_text(result, name, names))
+    if runs is not None:
+        typer.echo(f"{runs} runs")
+
+
+def _index_text(result: dict, name: str, names: list[str]) -> str:
+    position = names.index(name) if name in names else None
+    if position is None:
+        return ""
+    return (f"S_i = {float(result['first_order'][position]):.4f}, "
+            f"S_Ti = {float(result['total_order'][position]):.4f}")
+
+
+def _with_names(results: dict, names: list[str]) -> dict:
+    for label, result in results.items():
+        if not label.startswith("_"):
+            result["names"] = names
+    return results
+
+
+@gsa_app.command("all")
+def all_command(
+    study: Path = typer.Argument(..., help="GSA study YAML (kind: gsa)."),
+    output: Path = typer.Option(Path("gsa.h5"), "-o", "--output", help="GSA result file."),
+    jobs: int = typer.Option(1, "-j", "--jobs", min=1, help="Parallel worker processes."),
+    scheduler: str = typer.Option("local", "--scheduler",
+                                  help="local, dask, or a Dask scheduler address tcp://host:port."),
+    work_dir: Path = typer.Option(None, "--work-dir",
+                                  help="Folder for plan/part/runs files (default <output>.work)."),
+) -> None:
+    """Plan, run, merge and analyze a study on this machine (resumes an interrupted run)."""
+    from bogie_cli.studies.gsa import load_gsa_study
+    from bogie_cli.studies.gsa_files import run_study
+
+    names = load_gsa_study(study).input_paths
+    results = run_study(study, output, jobs=jobs, scheduler=scheduler, work_dir=work_dir)
+    _print_results(_with_names(results, names), results.get("_runs"))
+    typer.echo(f"wrote {output}")
+
+
+@gsa_app.command("plan")
+def plan_command(
+    study: Path = typer.Argument(..., help="GSA study YAML (kind: gsa)."),
+    output: Path = typer.Option(Path("plan.h5"), "-o", "--output", help="Plan file to write."),
+) -> None:
+    """Write the design table (every run: row, inputs, overrides, seed) and the study text."""
+    from bogie_cli.studies.gsa_files import write_plan
+
+    info = write_plan(study, output)
+    typer.echo(f"{info['method']}: {info['runs']} runs, {len(info['inputs'])} inputs, "
+               f"outputs {', '.join(info['outputs'])}; plan {info['plan_hash'][:12]}")
+    typer.echo(f"wrote {output}")
+
+
+@gsa_app.command("run")
+def run_command(
+    plan: Path = typer.Argument(..., help="Plan file from `bogie gsa plan`."),
+    output: Path = typer.Option(..., "-o", "--output", help="Part file (resumed if it exists)."),
+    shard: str = typer.Option("0/1", "--shard", help="I/N: evaluate rows with index % N == I."),
+    jobs: int = typer.Option(1, "-j", "--jobs", min=1, help="Parallel worker processes."),
+    scheduler: str = typer.Option("local", "--scheduler", help="local, dask or tcp://host:port."),
+    batch_size: int = typer.Option(None, "--batch-size", min=1,
+                                   help="Rows between two atomic rewrites of the part file."),
+    max_rows: int = typer.Option(None, "--max-rows", min=0,
+                                 help="Stop after this many new rows (time-boxed array task)."),
+    retry_failed: bool = typer.Option(False, "--retry-failed", help="Re-run failed rows."),
+) -> None:
+    """Evaluate one shard of a plan; rows already in the part file are skipped."""
+    from bogie_cli.studies.gsa_files import parse_shard, run_shard
+
+    info = run_shard(plan, output, parse_shard(shard), batch_size=batch_size, max_rows=max_rows,
+                     retry_failed=retry_failed, jobs=jobs, scheduler=scheduler)
+    typer.echo(f"shard {shard}: {info['evaluated']} new rows, {info['done']}/{info['total']} "
+               f"done, {info['failed']} failed")
+    typer.echo(f"wrote {output}")
+
+
+@gsa_app.command("merge")
+def merge_command(
+    parts: list[Path] = typer.Argument(..., help="Part files from `bogie gsa run`."),
+    output: Path = typer.Option(Path("runs.h5"), "-o", "--output", help="Runs file to write."),
+    plan: Path = typer.Option(None, "--plan", help="Plan file (default plan.h5 beside the parts)."),
+) -> None:
+    """Merge part files, checking every row is present exactly once and from the same plan."""
+    from bogie_cli.studies.gsa_files import merge_parts
+
+    info = merge_parts(parts, output, plan)
+    typer.echo(f"{info['runs']} rows merged ({info['duplicates']} identical duplicates, "
+               f"{info['failed']} failed)")
+    typer.echo(f"wrote {output}")
+
+
+@gsa_app.command("analyze")
+def analyze_command(
+    runs: Path = typer.Argument(..., help="Runs file from `bogie gsa merge`."),
+    output: Path = typer.Option(Path("gsa.h5"), "-o", "--output", help="GSA result file."),
+) -> None:
+    """Compute indices, ranking and warnings; write a bogie.gsa file."""
+    from bogie_cli.studies.gsa_files import RUNS_FILETYPE, Plan, analyze_runs
+
+    names = Plan(runs, RUNS_FILETYPE).inputs_names
+    results = analyze_runs(runs, output)
+    _print_results(_with_names(results, names))
+    typer.echo(f"wrote {output}")
+
+
+@gsa_app.command("top")
+def top_command(
+    result: Path = typer.Argument(..., help="GSA result file (bogie.gsa)."),
+    k: int = typer.Option(5, "--k", "-k", min=1, help="Number of parameters."),
+    output: str = typer.Option(None, "--output", help="Rank by this output (default: largest "
+                               "total index over all outputs)."),
+) -> None:
+    """Print the K most influential inputs as an optimisation `variables:` list (YAML)."""
+    from bogie_cli.studies.gsa import top_variables, variables_yaml
+
+    typer.echo(variables_yaml(top_variables(result, k, output)), nl=False)
+
+
+def register(app: typer.Typer) -> None:
+    """Mount ``gsa`` and its long-form alias ``sensitivity`` on the root app."""
+    app.add_typer(gsa_app, name="gsa")
+    app.add_typer(gsa_app, name="sensitivity", help="Alias of `bogie gsa`.")

@@ -1,0 +1,310 @@
+"""Schema of a global sensitivity analysis study file (``kind: gsa``).
+
+Example::
+
+    kind: gsa
+    name: primary suspension, tangent track
+    scenario: ../default.yaml            # or scenarios: [a.yaml, b.yaml]; or problem: ishigami
+    seed: 1                              # irregularity seed shared by every run (common numbers)
+    inputs:
+      - path: vehicle.primary.longitudinal.stiffness
+        distribution: uniform(0.5e6, 1.5e6)          # [N/m]
+      - path: speed
+        distribution: normal(55.0, 2.0)              # [m/s]
+      - path: vehicle.secondary.lateral.damping
+        distribution: {type: lognormal, mean: 3.0e4, cov: 0.2}
+    outputs: [comfort.nmv, safety.track_shift_force, wear.energy_rms]
+    method: {name: mdrm, points: 5, cut_point: mean}
+
+Distributions (values in the SI unit of the parameter the path points to):
+
+- ``uniform(lower, upper)``.
+- ``normal(mean, std)``.
+- ``lognormal(log_mean, log_std)``: the mean and standard deviation of ln X (as numpy and SALib
+  use them). The mapping form ``{type: lognormal, mean: M, cov: C}`` gives instead the mean M of X
+  and its coefficient of variation C; then log_std^2 = ln(1 + C^2), log_mean = ln M - log_std^2/2.
+- ``truncated_normal(mean, std, lower, upper)``: a normal N(mean, std) cut to [lower, upper]
+  (mean and std are those of the parent normal, as in scipy.stats.truncnorm).
+
+Methods: ``mdrm`` (``points`` Gauss nodes per input, ``cut_point: mean | median | given`` with
+``cut_values``), ``sobol`` (Saltelli sampling via SALib: base sample size ``samples``,
+``second_order``, ``seed``), ``morris`` (``trajectories``, ``levels``, ``seed``).
+"""
+
+from __future__ import annotations
+
+import math
+import re
+from pathlib import Path
+from typing import Annotated, Any, Literal
+
+from pydantic import Field, field_validator, model_validator
+
+from bogie_cli.config.base import StrictModel, quantity
+
+_CALL = re.compile(r"^\s*([A-Za-z_]+)\s*\((.*)\)\s*$")
+_POSITIONAL = {
+    "uniform": ("lower", "upper"),
+    "normal": ("mean", "std"),
+    "lognormal": ("log_mean", "log_std"),
+    "truncated_normal": ("mean", "std", "lower", "upper"),
+}
+
+
+def parse_distribution(text: str) -> dict[str, Any]:
+    """Turn ``"uniform(1.0e3, 5.0e3)"`` into ``{"type": "uniform", "lower": ..., "upper": ...}``.
+
+    Raises
+    ------
+    ValueError
+        If the text is not ``name(number, ...)`` with a known name and the right count.
+    """
+    match = _CALL.match(text)
+    if not match:
+        raise ValueError(
+            f"distribution '{text}' must be written like uniform(lower, upper), normal(mean, std), "
+            "lognormal(log_mean, log_std) or truncated_normal(mean, std, lower, upper)"
+        )
+    name, body = match.group(1).lower(), match.group(2)
+    if name not in _POSITIONAL:
+        raise ValueError(f"unknown distribution '{name}'; expected one of {', '.join(_POSITIONAL)}")
+    try:
+        values = [float(item) for item in body.split(",")] if body.strip() else []
+    except ValueError:
+        raise ValueError(f"distribution '{text}' has an argument that is not a number") from None
+    names = _POSITIONAL[name]
+    if len(values) != len(names):
+        raise ValueError(
+            f"distribution '{name}' takes {len(names)} numbers ({', '.join(names)}), "
+            f"got {len(values)}"
+        )
+    return {"type": name, **dict(zip(names, values, strict=True))}
+
+
+class UniformDistribution(StrictModel):
+    """Uniform distribution on [lower, upper]."""
+
+    type: Literal["uniform"] = "uniform"
+    lower: float = quantity(units="SI", description="Lower bound, in the unit of the parameter")
+    upper: float = quantity(units="SI", description="Upper bound, in the unit of the parameter")
+
+    @model_validator(mode="after")
+    def _ordered(self) -> UniformDistribution:
+        finite = math.isfinite(self.lower) and math.isfinite(self.upper)
+        if not finite or self.upper <= self.lower:
+            raise ValueError("uniform needs finite lower < upper")
+        return self
+
+
+class NormalDistribution(StrictModel):
+    """Normal distribution N(mean, std)."""
+
+    type: Literal["normal"] = "normal"
+    mean: float = quantity(units="SI", description="Mean, in the unit of the parameter")
+    std: float = quantity(units="SI", description="Standard deviation, unit of the parameter", gt=0)
+
+
+class LognormalDistribution(StrictModel):
+    """Lognormal distribution given by (log_mean, log_std) of ln X, or by (mean, cov) of X."""
+
+    type: Literal["lognormal"] = "lognormal"
+    log_mean: float | None = quantity(None, units="1", description="Mean of ln X")
+    log_std: float | None = quantity(None, units="1", description="Standard deviation of ln X",
+                                     gt=0)
+    mean: float | None = quantity(None, units="SI", description="Mean of X (with cov)", gt=0)
+    cov: float | None = quantity(None, units="1", description="Coefficient of variation of X",
+                                 gt=0)
+
+    @model_validator(mode="after")
+    def _one_form(self) -> LognormalDistribution:
+        log_form = self.log_mean is not None and self.log_std is not None
+        moment_form = self.mean is not None and self.cov is not None
+        if log_form == moment_form:
+            raise ValueError("lognormal needs either log_mean and log_std, or mean and cov")
+        return self
+
+    def log_parameters(self) -> tuple[float, float]:
+        """Mean and standard deviation of ln X [1]."""
+        if self.log_mean is not None and self.log_std is not None:
+            return float(self.log_mean), float(self.log_std)
+        s2 = math.log1p(float(self.cov) ** 2)
+        return math.log(float(self.mean)) - 0.5 * s2, math.sqrt(s2)
+
+
+class TruncatedNormalDistribution(StrictModel):
+    """Normal N(mean, std) truncated to [lower, upper]."""
+
+    type: Literal["truncated_normal"] = "truncated_normal"
+    mean: float = quantity(units="SI", description="Mean of the parent normal")
+    std: float = quantity(units="SI", description="Standard deviation of the parent normal", gt=0)
+    lower: float = quantity(units="SI", description="Lower truncation bound")
+    upper: float = quantity(units="SI", description="Upper truncation bound")
+
+    @model_validator(mode="after")
+    def _ordered(self) -> TruncatedNormalDistribution:
+        if self.upper <= self.lower:
+            raise ValueError("truncated_normal needs lower < upper")
+        return self
+
+
+Distribution = Annotated[
+    UniformDistribution | NormalDistribution | LognormalDistribution | TruncatedNormalDistribution,
+    Field(discriminator="type"),
+]
+
+
+class GsaInput(StrictModel):
+    """One uncertain input: a dotted parameter path and its distribution."""
+
+    path: str = Field(description="Dotted parameter path in the scenario (e.g. 'speed'), or the "
+                      "input name of a problem")
+    distribution: Distribution = Field(description="Input distribution, SI units of the parameter")
+    units: str | None = Field(None, description="Unit of the parameter, for display only")
+
+    @field_validator("distribution", mode="before")
+    @classmethod
+    def _parse_text(cls, value: Any) -> Any:
+        if isinstance(value, str):
+            return parse_distribution(value)
+        return value
+
+
+class ProblemSpec(StrictModel):
+    """An analytic test function evaluated in place of a scenario."""
+
+    name: Literal["ishigami", "sobol_g", "sudret_product", "lognormal_product"]
+    a: float | list[float] | None = Field(None, description="Ishigami a (default 7) or Sobol' G "
+                                          "coefficient vector [1]")
+    b: float = Field(0.1, description="Ishigami b [1]")
+    shift: float = Field(0.0, description="Constant added to the Ishigami output [1]")
+    exponents: list[float] | None = Field(None, description="Powers p_i of lognormal_product [1]")
+
+
+class MdrmMethod(StrictModel):
+    """Multiplicative dimension reduction method with Gauss quadrature (thesis section 4.3)."""
+
+    name: Literal["mdrm"] = "mdrm"
+    points: int = Field(5, ge=1, le=64, description="Gauss nodes per input L [1]")
+    cut_point: Literal["mean", "median", "given"] = "mean"
+    cut_values: dict[str, float] | None = Field(
+        None, description="Cut value per input path when cut_point is 'given' [SI]")
+    warn_ratio: float = Field(0.05, gt=0, description="Warn when |h(c)| is below this fraction of "
+                              "the largest spread max-min of a cut function [1]")
+
+
+class SobolMethod(StrictModel):
+    """Saltelli sampling and Sobol' analysis through SALib."""
+
+    name: Literal["sobol"] = "sobol"
+    samples: int = Field(1024, ge=2, description="Base sample size N; runs = N(n+2), or N(2n+2) "
+                         "with second_order [1]")
+    second_order: bool = False
+    seed: int = 0
+    resamples: int = Field(100, ge=10, description="Bootstrap resamples for confidence [1]")
+    confidence_level: float = Field(0.95, gt=0, lt=1, description="Confidence level [1]")
+
+
+class MorrisMethod(StrictModel):
+    """Morris elementary-effects screening through SALib."""
+
+    name: Literal["morris"] = "morris"
+    trajectories: int = Field(10, ge=2, description="Number of trajectories r; runs = r(n+1) [1]")
+    levels: int = Field(4, ge=2, description="Grid levels p [1]")
+    seed: int = 0
+    resamples: int = Field(100, ge=10, description="Bootstrap resamples for confidence [1]")
+    confidence_level: float = Field(0.95, gt=0, lt=1, description="Confidence level [1]")
+
+
+Method = Annotated[MdrmMethod | SobolMethod | MorrisMethod, Field(discriminator="name")]
+
+_PROBLEM_DIMENSION = {"ishigami": 3}
+
+
+class GsaStudy(StrictModel):
+    """A GSA study: what varies, what is measured, which method."""
+
+    kind: Literal["gsa"]
+    name: str = "gsa"
+    description: str = ""
+    problem: ProblemSpec | None = None
+    scenario: str | None = Field(None, description="Base scenario YAML, relative to the study file")
+    scenarios: list[str] | None = Field(None, description="Several base scenarios")
+    seed: int | None = Field(None, description="Seed passed to every run (common random numbers, "
+                             "so irregularity realisations do not add noise to the indices)")
+    inputs: list[GsaInput] = Field(min_length=1)
+    outputs: list[str] | None = Field(None, description="Metric names, e.g. comfort.nmv")
+    method: Method = Field(default_factory=MdrmMethod)
+
+    @field_validator("problem", mode="before")
+    @classmethod
+    def _problem_text(cls, value: Any) -> Any:
+        return {"name": value} if isinstance(value, str) else value
+
+    @field_validator("method", mode="before")
+    @classmethod
+    def _method_text(cls, value: Any) -> Any:
+        return {"name": value} if isinstance(value, str) else value
+
+    @field_validator("inputs", mode="before")
+    @classmethod
+    def _inputs_mapping(cls, value: Any) -> Any:
+        if isinstance(value, dict):
+            return [{"path": key, "distribution": item} for key, item in value.items()]
+        return value
+
+    @model_validator(mode="after")
+    def _consistent(self) -> GsaStudy:
+        sources = sum(x is not None for x in (self.problem, self.scenario, self.scenarios))
+        if sources != 1:
+            raise ValueError("give exactly one of 'problem', 'scenario' or 'scenarios'")
+        paths = [item.path for item in self.inputs]
+        if len(set(paths)) != len(paths):
+            raise ValueError("each input path may appear only once")
+        if self.problem is not None:
+            expected = _PROBLEM_DIMENSION.get(self.problem.name)
+            if self.problem.name == "sobol_g":
+                if not isinstance(self.problem.a, list):
+                    raise ValueError("problem sobol_g needs its coefficient vector 'a' (a list)")
+                expected = len(self.problem.a)
+            if self.problem.name == "lognormal_product":
+                if self.problem.exponents is None:
+                    raise ValueError("problem lognormal_product needs 'exponents'")
+                expected = len(self.problem.exponents)
+            if self.problem.name == "ishigami" and isinstance(self.problem.a, list):
+                raise ValueError("problem ishigami takes a single number 'a'")
+            if expected is not None and expected != len(self.inputs):
+                raise ValueError(f"problem {self.problem.name} has {expected} inputs but "
+                                 f"{len(self.inputs)} are listed")
+            if self.outputs not in (None, ["y"]):
+                raise ValueError("a problem has the single output 'y'")
+        elif not self.outputs:
+            raise ValueError("list the metric names to analyse under 'outputs'")
+        if isinstance(self.method, MdrmMethod) and self.method.cut_point == "given":
+            given = self.method.cut_values or {}
+            missing = [p for p in paths if p not in given]
+            extra = [p for p in given if p not in paths]
+            if missing or extra:
+                raise ValueError(f"cut_values must name every input exactly; missing {missing}, "
+                                 f"unknown {extra}")
+        return self
+
+    @property
+    def output_names(self) -> list[str]:
+        """Output (metric) names; ``["y"]`` for a problem."""
+        return list(self.outputs) if self.outputs else ["y"]
+
+    @property
+    def input_paths(self) -> list[str]:
+        """Input paths in study order."""
+        return [item.path for item in self.inputs]
+
+    def scenario_files(self, study_directory: str | Path) -> list[Path]:
+        """Base scenario files resolved against the folder of the study file.
+
+        Parameters
+        ----------
+        study_directory : str or Path
+            Folder of the study file.
+        """
+        names = [self.scenario] if self.scenario is not None else list(self.scenarios or [])
+        return [(Path(study_directory) / name).resolve() for name in names]

@@ -1,0 +1,535 @@
+"""Global sensitivity analysis studies: designs, evaluation, analysis, summaries and plots.
+
+The study layer of ``bogie gsa`` (thesis section 4.3 and Paper D): a ``kind: gsa`` study file
+names uncertain inputs (dotted parameter paths with distributions), outputs (metric names) and a
+method (M-DRM, Sobol'/Saltelli, Morris). This module turns a study into a design table, evaluates
+rows (analytic ``problem:`` functions vectorised in-process, scenarios through the simulation
+evaluator), and computes the indices. The file-based cluster workflow (plan / run / merge /
+analyze) is in :mod:`bogie_cli.studies.gsa_files`.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+from collections.abc import Callable, Mapping, Sequence
+from concurrent.futures import Executor, ProcessPoolExecutor
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from bogie_cli.config.gsa import GsaStudy, MdrmMethod, MorrisMethod, SobolMethod
+from bogie_cli.errors import InputError, ResultFileError, SimulationDiverged
+from bogie_cli.studies import mdrm, sobol
+from bogie_cli.studies import test_functions as tf
+
+GSA_FILETYPE = "bogie.gsa"
+
+
+# ----------------------------------------------------------------------------------------------
+# Study loading
+
+
+def load_gsa_study(path: str | Path) -> GsaStudy:
+    """Read and validate a GSA study file.
+
+    Parameters
+    ----------
+    path : str or Path
+        Study YAML file (``kind: gsa``).
+
+    Returns
+    -------
+    GsaStudy
+        The validated study.
+
+    Raises
+    ------
+    InputError
+        If the file is unreadable, not ``kind: gsa``, fails validation (the message names the
+        field), or a base scenario does not exist.
+    """
+    from bogie_cli.io.yaml_files import load_yaml, validate_model
+
+    data = load_yaml(path)
+    if data.get("kind") != "gsa":
+        raise InputError(f"expected 'kind: gsa' in a GSA study, found kind {data.get('kind')!r}.",
+                         file=str(path), field="kind")
+    study = validate_model(GsaStudy, data, file=path)
+    for scenario in study.scenario_files(Path(path).parent):
+        if not scenario.exists():
+            raise InputError(f"base scenario '{scenario}' does not exist.", file=str(path),
+                             field="scenarios" if study.scenarios else "scenario")
+    return study
+
+
+def study_from_text(text: str, file: str | None = None) -> GsaStudy:
+    """Validate a study stored as YAML text (inside a plan or result file).
+
+    Parameters
+    ----------
+    text : str
+        YAML text of the study.
+    file : str, optional
+        File the text came from, for messages.
+    """
+    import yaml
+
+    from bogie_cli.io.yaml_files import validate_model
+
+    return validate_model(GsaStudy, yaml.safe_load(text), file=file)
+
+
+def output_labels(study: GsaStudy, scenario_files: Sequence[Path]) -> list[str]:
+    """Names of the analysed quantities: the output names, or ``<scenario>/<output>``."""
+    if len(scenario_files) <= 1:
+        return study.output_names
+    stems = [Path(p).stem for p in scenario_files]
+    if len(set(stems)) != len(stems):
+        stems = [f"{i}_{stem}" for i, stem in enumerate(stems)]
+    return [f"{stem}/{name}" for stem in stems for name in study.output_names]
+
+
+# ----------------------------------------------------------------------------------------------
+# Designs
+
+
+@dataclass(frozen=True)
+class GsaDesign:
+    """The runs of a study.
+
+    Attributes
+    ----------
+    method : str
+        ``mdrm``, ``sobol`` or ``morris``.
+    inputs : ndarray, shape (runs, n)
+        Input vector of every run [SI].
+    unit_sample : ndarray or None
+        Unit-hypercube sample behind ``inputs`` (Sobol', Morris) [1].
+    mdrm_design : MdrmDesign or None
+        Cut-line bookkeeping (M-DRM).
+    """
+
+    method: str
+    inputs: np.ndarray
+    unit_sample: np.ndarray | None = None
+    mdrm_design: mdrm.MdrmDesign | None = None
+
+    @property
+    def runs(self) -> int:
+        """Number of model runs [1]."""
+        return int(self.inputs.shape[0])
+
+
+def build_design(study: GsaStudy) -> GsaDesign:
+    """Deterministic design table of a study (same study text, same rows).
+
+    Parameters
+    ----------
+    study : GsaStudy
+        Validated study.
+    """
+    method = study.method
+    if isinstance(method, MdrmMethod):
+        design = mdrm.mdrm_design(study.inputs, method)
+        return GsaDesign("mdrm", design.inputs, None, design)
+    if isinstance(method, SobolMethod):
+        unit, values = sobol.sobol_design(study.inputs, method)
+        return GsaDesign("sobol", values, unit)
+    if isinstance(method, MorrisMethod):
+        unit, values = sobol.morris_design(study.inputs, method)
+        return GsaDesign("morris", values, unit)
+    raise InputError(f"unknown method {method!r}.", field="method")
+
+
+def row_overrides(study: GsaStudy, input_vector: Sequence[float]) -> dict[str, float]:
+    """Dotted-path overrides of one run ``{path: value}`` [SI]."""
+    return {path: float(value) for path, value in zip(study.input_paths, input_vector, strict=True)}
+
+
+# ----------------------------------------------------------------------------------------------
+# Evaluation
+
+
+def problem_function(study: GsaStudy) -> Callable[[np.ndarray], np.ndarray]:
+    """Vectorised analytic function of a ``problem:`` study, ``(runs, n) -> (runs,)``."""
+    spec = study.problem
+    if spec is None:
+        raise InputError("the study has no 'problem'.", field="problem")
+    if spec.name == "ishigami":
+        a = 7.0 if spec.a is None else float(spec.a)
+        return lambda x: tf.ishigami(x, a=a, b=spec.b, shift=spec.shift)
+    if spec.name == "sobol_g":
+        coefficients = list(spec.a)  # validated to be a list
+        return lambda x: tf.sobol_g(x, coefficients)
+    if spec.name == "sudret_product":
+        return tf.sudret_product
+    exponents = list(spec.exponents or [])
+    return lambda x: tf.lognormal_product(x, exponents)
+
+
+def _evaluate_scenario_in_process(scenario_path: str, overrides: Mapping[str, Any],
+                                  seed: int | None) -> dict[str, float]:
+    """Evaluate one scenario run in this process.
+
+    TODO(replace): use ``bogie_cli.studies.runner`` once it lands; until then this calls the
+    lead's ``bogie_cli.simulation.evaluate_scenario_metrics`` directly.
+    """
+    try:
+        from bogie_cli.simulation import evaluate_scenario_metrics
+    except ImportError as error:
+        raise InputError(
+            "scenario studies need bogie_cli.simulation.evaluate_scenario_metrics, which is not "
+            f"available in this installation ({error}); use a 'problem:' study meanwhile.",
+            file=scenario_path,
+        ) from None
+    return dict(evaluate_scenario_metrics(scenario_path, overrides, seed=seed))
+
+
+def _evaluate_scenario_row(task: tuple) -> tuple[list[list[float]], str, str]:
+    """Worker: one design row on every scenario; returns values, status and reason."""
+    scenarios, outputs, overrides, seed = task
+    values = []
+    try:
+        for scenario in scenarios:
+            metrics = _evaluate_scenario_in_process(scenario, overrides, seed)
+            missing = [name for name in outputs if name not in metrics]
+            if missing:
+                raise InputError(f"the simulation returned no metric {', '.join(missing)}; "
+                                 f"available: {', '.join(sorted(metrics))}.", file=scenario,
+                                 field="outputs")
+            values.append([float(metrics[name]) for name in outputs])
+    except SimulationDiverged as error:
+        nan = [[math.nan] * len(outputs) for _ in scenarios]
+        return nan, "failed", str(error)
+    return values, "ok", ""
+
+
+@dataclass
+class RowResults:
+    """Results of evaluated rows.
+
+    Attributes
+    ----------
+    rows : ndarray of int, shape (k,)
+        Design row indices [1].
+    values : ndarray, shape (k, scenarios, outputs)
+        Output values (NaN for a failed run) [unit of each output].
+    status : list of str
+        ``"ok"`` or ``"failed"`` per row.
+    reasons : list of str
+        Failure reason per row (empty when ok).
+    """
+
+    rows: np.ndarray
+    values: np.ndarray
+    status: list[str]
+    reasons: list[str]
+
+
+def evaluate_rows(
+    study: GsaStudy,
+    scenario_files: Sequence[Path],
+    rows: Sequence[int],
+    inputs: np.ndarray,
+    seeds: Sequence[int],
+    executor: Executor | None = None,
+) -> RowResults:
+    """Evaluate design rows: vectorised for a problem, one simulation per row and scenario else.
+
+    Parameters
+    ----------
+    study : GsaStudy
+        The study.
+    scenario_files : sequence of Path
+        Base scenarios (empty for a problem).
+    rows : sequence of int
+        Row indices being evaluated [1].
+    inputs : ndarray, shape (k, n)
+        Input vectors of those rows [SI].
+    seeds : sequence of int
+        Seed per row, negative for none [1].
+    executor : concurrent.futures.Executor, optional
+        Where scenario rows run (a process pool or a Dask client executor); serial if None.
+    """
+    rows = np.asarray(rows, dtype=np.int64)
+    inputs = np.atleast_2d(np.asarray(inputs, dtype=float))
+    outputs = study.output_names
+    if study.problem is not None:
+        with np.errstate(all="ignore"):
+            y = problem_function(study)(inputs)
+        status = ["ok" if np.isfinite(v) else "failed" for v in y]
+        reasons = ["" if s == "ok" else "non-finite value" for s in status]
+        return RowResults(rows, y.reshape(-1, 1, 1), status, reasons)
+    tasks = [
+        ([str(p) for p in scenario_files], outputs, row_overrides(study, vector),
+         None if int(seed) < 0 else int(seed))
+        for vector, seed in zip(inputs, seeds, strict=True)
+    ]
+    results = list(executor.map(_evaluate_scenario_row, tasks)) if executor is not None else [
+        _evaluate_scenario_row(task) for task in tasks]
+    values = np.array([r[0] for r in results], dtype=float).reshape(
+        len(tasks), len(scenario_files), len(outputs))
+    return RowResults(rows, values, [r[1] for r in results], [r[2] for r in results])
+
+
+def make_executor(jobs: int = 1, scheduler: str = "local") -> Executor | None:
+    """Executor for scenario rows: None (serial), a local process pool, or a Dask cluster.
+
+    Parameters
+    ----------
+    jobs : int
+        Worker processes for ``local`` [1].
+    scheduler : str
+        ``local``, ``dask`` (a local Dask cluster with ``jobs`` workers) or a Dask scheduler
+        address such as ``tcp://10.0.0.1:8786``.
+    """
+    if scheduler == "local":
+        return ProcessPoolExecutor(max_workers=jobs) if jobs > 1 else None
+    try:
+        from distributed import Client, LocalCluster
+    except ImportError:
+        raise InputError("the dask scheduler needs the 'distributed' package.",
+                         field="scheduler") from None
+    if scheduler == "dask":
+        client = Client(LocalCluster(n_workers=max(jobs, 1), threads_per_worker=1,
+                                     processes=True))
+    elif scheduler.startswith(("tcp://", "tls://", "inproc://")):
+        client = Client(scheduler)
+    else:
+        raise InputError(f"unknown scheduler '{scheduler}'; expected local, dask or a Dask "
+                         "scheduler address (tcp://host:port).", field="scheduler")
+    return client.get_executor()
+
+
+# ----------------------------------------------------------------------------------------------
+# Analysis
+
+
+def analyze_design(study: GsaStudy, design: GsaDesign, values: np.ndarray,
+                   labels: Sequence[str]) -> dict[str, dict]:
+    """Indices of every output label from the values of every design row.
+
+    Parameters
+    ----------
+    study : GsaStudy
+        The study.
+    design : GsaDesign
+        Its design.
+    values : ndarray, shape (runs, scenarios, outputs)
+        Output of every run [unit of each output].
+    labels : sequence of str
+        One label per (scenario, output) pair, scenario-major.
+
+    Returns
+    -------
+    dict
+        ``{label: result}``; each result has ``first_order``, ``total_order`` (n,) [1], ``mean``,
+        ``variance``, ``ranking`` (input paths, most influential first by total index) and
+        ``warnings``; method-specific extras (M-DRM cut functions, Sobol'/Morris confidence).
+    """
+    flat = np.asarray(values, dtype=float).reshape(design.runs, -1)
+    if flat.shape[1] != len(labels):
+        raise ResultFileError(f"expected {len(labels)} outputs per run, found {flat.shape[1]}.")
+    names = study.input_paths
+    results: dict[str, dict] = {}
+    for column, label in enumerate(labels):
+        y = flat[:, column]
+        if isinstance(study.method, MdrmMethod):
+            result = mdrm.mdrm_indices(y, design.mdrm_design, study.method.warn_ratio, names)
+        elif isinstance(study.method, SobolMethod):
+            result = sobol.sobol_indices(y, study.inputs, study.method)
+        else:
+            result = sobol.morris_indices(design.unit_sample, y, study.inputs, study.method)
+        key = np.nan_to_num(np.asarray(result["total_order"], dtype=float), nan=-np.inf)
+        order = np.argsort(-key, kind="stable")
+        result["ranking"] = [names[i] for i in order]
+        result["warnings"] = [f"{label}: {text}" for text in result["warnings"]]
+        results[label] = result
+    return results
+
+
+# ----------------------------------------------------------------------------------------------
+# Reading a gsa.h5 file: summary, plots, top-k variables
+
+
+def _read_strings(dataset) -> list[str]:
+    return [str(item) for item in dataset.asstr()[()]]
+
+
+def read_gsa(path: str | Path) -> dict:
+    """Read a ``bogie.gsa`` file into plain Python objects.
+
+    Returns
+    -------
+    dict
+        ``method``, ``inputs`` (paths), ``outputs`` (labels), ``study`` (YAML text), ``warnings``
+        and ``indices`` ``{label: {first_order, total_order, mean, variance, ranking, ...}}``.
+    """
+    from bogie_cli.io.hdf5 import open_result
+
+    with open_result(path, GSA_FILETYPE) as h5:
+        data = {
+            "method": str(h5.attrs["method"]),
+            "plan_hash": str(h5.attrs.get("plan_hash", "")),
+            "runs": int(h5.attrs.get("runs", 0)),
+            "inputs": _read_strings(h5["inputs"]),
+            "outputs": _read_strings(h5["outputs"]),
+            "study": h5["study"].asstr()[()],
+            "warnings": _read_strings(h5["warnings"]) if "warnings" in h5 else [],
+            "indices": {},
+        }
+        for label in data["outputs"]:
+            group = h5["indices"][label]
+            entry: dict[str, Any] = {}
+            for key, item in group.items():
+                if hasattr(item, "shape"):
+                    if item.dtype.kind in ("O", "S", "U"):
+                        entry[key] = _read_strings(item)
+                    else:
+                        value = item[()]
+                        entry[key] = float(value) if np.ndim(value) == 0 else np.asarray(value)
+            data["indices"][label] = entry
+    return data
+
+
+def summarize_gsa(path: str | Path) -> dict:
+    """Summary of a ``bogie.gsa`` file for ``bogie inspect``.
+
+    Parameters
+    ----------
+    path : str or Path
+        The GSA result file.
+
+    Returns
+    -------
+    dict
+        ``filetype``, ``method``, ``runs``, ``inputs``, ``warnings`` and per output label
+        ``{mean, variance, first_order: {input: S_i}, total_order: {input: S_Ti}, ranking}``.
+    """
+    data = read_gsa(path)
+    outputs = {}
+    for label, entry in data["indices"].items():
+        outputs[label] = {
+            "mean": entry.get("mean"),
+            "variance": entry.get("variance"),
+            "first_order": dict(zip(data["inputs"], map(float, entry["first_order"]), strict=True)),
+            "total_order": dict(zip(data["inputs"], map(float, entry["total_order"]), strict=True)),
+            "ranking": list(entry.get("ranking", [])),
+        }
+    return {"filetype": GSA_FILETYPE, "method": data["method"], "runs": data["runs"],
+            "inputs": data["inputs"], "warnings": data["warnings"], "outputs": outputs}
+
+
+def plot_gsa(path: str | Path, out_dir: str | Path) -> list[Path]:
+    """Bar charts of S_i and S_Ti per output and a heat map of S_Ti (inputs x outputs).
+
+    Parameters
+    ----------
+    path : str or Path
+        The GSA result file.
+    out_dir : str or Path
+        Folder for the PNG files (created).
+
+    Returns
+    -------
+    list of Path
+        The files written.
+    """
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    data = read_gsa(path)
+    out = Path(out_dir)
+    out.mkdir(parents=True, exist_ok=True)
+    names = data["inputs"]
+    written: list[Path] = []
+    position = np.arange(len(names))
+    for label, entry in data["indices"].items():
+        figure, axes = plt.subplots(figsize=(max(4.0, 0.6 * len(names) + 2.0), 3.5))
+        axes.bar(position - 0.2, entry["first_order"], 0.4, label="first order $S_i$")
+        axes.bar(position + 0.2, entry["total_order"], 0.4, label="total $S_{Ti}$")
+        axes.set_xticks(position, names, rotation=45, ha="right", fontsize=7)
+        axes.set_ylabel("index [1]")
+        axes.set_title(f"{label} ({data['method']})")
+        axes.legend(fontsize=7)
+        figure.tight_layout()
+        target = out / f"gsa_{label.replace('/', '_').replace('.', '_')}.png"
+        figure.savefig(target, dpi=100)
+        plt.close(figure)
+        written.append(target)
+    matrix = np.array([data["indices"][label]["total_order"] for label in data["outputs"]]).T
+    figure, axes = plt.subplots(figsize=(max(4.0, 1.0 * len(data["outputs"]) + 3.0),
+                                         max(3.0, 0.35 * len(names) + 1.5)))
+    image = axes.imshow(matrix, aspect="auto", cmap="viridis", vmin=0.0,
+                        vmax=max(1e-12, float(np.nanmax(matrix))) if matrix.size else 1.0)
+    axes.set_xticks(np.arange(len(data["outputs"])), data["outputs"], rotation=30, ha="right",
+                    fontsize=7)
+    axes.set_yticks(position, names, fontsize=7)
+    figure.colorbar(image, ax=axes, label="total index $S_{Ti}$ [1]")
+    figure.tight_layout()
+    target = out / "gsa_heatmap.png"
+    figure.savefig(target, dpi=100)
+    plt.close(figure)
+    written.append(target)
+    return written
+
+
+def top_variables(path: str | Path, count: int, output: str | None = None) -> list[dict]:
+    """The ``count`` most influential inputs as optimisation design variables.
+
+    Inputs are ranked by their total index for ``output`` (or by their largest total index over
+    all outputs); bounds are the support of a bounded distribution, else mean +- 2 std (a
+    lognormal: median times exp(+-2 log_std)).
+
+    Parameters
+    ----------
+    path : str or Path
+        The GSA result file.
+    count : int
+        Number of variables K [1].
+    output : str, optional
+        Output label to rank by.
+
+    Returns
+    -------
+    list of dict
+        ``{"path", "lower", "upper", "total_order"}`` per variable, most influential first.
+    """
+    data = read_gsa(path)
+    if count < 1:
+        raise InputError("--k must be at least 1.", field="k")
+    if output is not None and output not in data["indices"]:
+        raise InputError(f"no output '{output}' in the file; available: "
+                         f"{', '.join(data['outputs'])}.", file=str(path), field="output")
+    labels = [output] if output is not None else data["outputs"]
+    totals = np.array([np.nan_to_num(data["indices"][label]["total_order"], nan=-np.inf)
+                       for label in labels])
+    score = np.max(totals, axis=0)
+    order = np.argsort(-score, kind="stable")[:count]
+    study = study_from_text(data["study"], file=str(path))
+    variables = []
+    for i in order:
+        lower, upper = mdrm.design_bounds(study.inputs[i].distribution)
+        variables.append({"path": study.inputs[i].path, "lower": float(lower),
+                          "upper": float(upper), "total_order": float(score[i])})
+    return variables
+
+
+def variables_yaml(variables: Sequence[Mapping[str, Any]]) -> str:
+    """YAML ``variables:`` block an optimisation study accepts (index as a comment)."""
+    lines = ["variables:"]
+    for item in variables:
+        lines.append(f"  - path: {item['path']}")
+        lines.append(f"    lower: {item['lower']:.6g}")
+        lines.append(f"    upper: {item['upper']:.6g}  # S_T = {item['total_order']:.4f}")
+    return "\n".join(lines) + "\n"
+
+
+def jsonable(value: Any) -> Any:
+    """Convert numpy content of a summary to JSON-serialisable Python objects."""
+    return json.loads(json.dumps(value, default=lambda v: np.asarray(v).tolist()))

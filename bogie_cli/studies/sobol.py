@@ -1,0 +1,147 @@
+"""Sobol' indices (Saltelli sampling) and Morris screening through SALib.
+
+Both follow SALib's sample / evaluate / analyze split (ARCHITECTURE style rule 9). Sampling is done
+on the unit hypercube and mapped to each input distribution with its inverse CDF
+(iso-probabilistic transform), so every distribution of ``bogie_cli.config.gsa`` works the same
+way; Sobol' indices are invariant to this monotone reparametrisation of each input, and the Morris
+elementary effects are then measured per unit of probability (scaled to [0, 1]).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+
+import numpy as np
+from SALib.analyze import morris as morris_analyze
+from SALib.analyze import sobol as sobol_analyze
+from SALib.sample import morris as morris_sample
+from SALib.sample import sobol as sobol_sample
+
+from bogie_cli.config.gsa import GsaInput, MorrisMethod, SobolMethod
+from bogie_cli.studies.mdrm import distribution_ppf
+
+
+def unit_problem(inputs: Sequence[GsaInput]) -> dict:
+    """SALib problem dictionary on the unit hypercube, one variable per input."""
+    return {
+        "num_vars": len(inputs),
+        "names": [item.path for item in inputs],
+        "bounds": [[0.0, 1.0]] * len(inputs),
+    }
+
+
+def map_to_inputs(unit_sample: np.ndarray, inputs: Sequence[GsaInput]) -> np.ndarray:
+    """Map a unit-hypercube sample to the input distributions (inverse CDF per column).
+
+    Parameters
+    ----------
+    unit_sample : ndarray, shape (runs, n)
+        Probabilities [1].
+    inputs : sequence of GsaInput
+        Inputs with their distributions.
+
+    Returns
+    -------
+    ndarray, shape (runs, n)
+        Input values [SI].
+    """
+    columns = [distribution_ppf(item.distribution, unit_sample[:, i])
+               for i, item in enumerate(inputs)]
+    return np.column_stack(columns)
+
+
+def sobol_design(inputs: Sequence[GsaInput], method: SobolMethod) -> tuple[np.ndarray, np.ndarray]:
+    """Saltelli sample (SALib ``sample.sobol``) for Sobol' indices.
+
+    Returns
+    -------
+    unit_sample : ndarray, shape (runs, n)
+        Sample on the unit hypercube [1].
+    values : ndarray, shape (runs, n)
+        The same runs mapped to the input distributions [SI].
+    """
+    unit = sobol_sample.sample(unit_problem(inputs), method.samples,
+                               calc_second_order=method.second_order, seed=method.seed)
+    return unit, map_to_inputs(unit, inputs)
+
+
+def sobol_indices(outputs: np.ndarray, inputs: Sequence[GsaInput], method: SobolMethod) -> dict:
+    """Sobol' first-order and total indices with bootstrap confidence (SALib ``analyze.sobol``).
+
+    Parameters
+    ----------
+    outputs : ndarray, shape (runs,)
+        Model output of each Saltelli run, in sample order [unit of the output].
+    inputs : sequence of GsaInput
+        Inputs of the study.
+    method : SobolMethod
+        Sample size, second-order flag, seed, resamples and confidence level.
+
+    Returns
+    -------
+    dict
+        ``first_order``, ``total_order`` and their ``*_confidence`` half-widths (n,) [1];
+        ``second_order`` (n, n) when requested [1]; ``mean`` [unit], ``variance`` [unit^2].
+    """
+    y = np.asarray(outputs, dtype=float)
+    result = sobol_analyze.analyze(
+        unit_problem(inputs), y, calc_second_order=method.second_order,
+        num_resamples=method.resamples, conf_level=method.confidence_level, seed=method.seed,
+    )
+    summary = {
+        "first_order": np.asarray(result["S1"], dtype=float),
+        "first_order_confidence": np.asarray(result["S1_conf"], dtype=float),
+        "total_order": np.asarray(result["ST"], dtype=float),
+        "total_order_confidence": np.asarray(result["ST_conf"], dtype=float),
+        "mean": float(np.mean(y)),
+        "variance": float(np.var(y, ddof=1)),
+        "warnings": [],
+    }
+    if method.second_order:
+        summary["second_order"] = np.asarray(result["S2"], dtype=float)
+        summary["second_order_confidence"] = np.asarray(result["S2_conf"], dtype=float)
+    return summary
+
+
+def morris_design(inputs: Sequence[GsaInput],
+                  method: MorrisMethod) -> tuple[np.ndarray, np.ndarray]:
+    """Morris trajectories (SALib ``sample.morris``) on the unit hypercube and mapped.
+
+    The extreme grid levels 0 and 1 of an unbounded distribution map to the 1e-12 quantiles;
+    choose ``truncated_normal`` or ``uniform`` inputs for Morris screening of such parameters.
+    """
+    unit = morris_sample.sample(unit_problem(inputs), method.trajectories,
+                                num_levels=method.levels, seed=method.seed)
+    return unit, map_to_inputs(unit, inputs)
+
+
+def morris_indices(unit_sample: np.ndarray, outputs: np.ndarray, inputs: Sequence[GsaInput],
+                   method: MorrisMethod) -> dict:
+    """Morris mu*, mu and sigma with bootstrap confidence of mu* (SALib ``analyze.morris``).
+
+    Returns
+    -------
+    dict
+        ``mu_star``, ``mu``, ``sigma``, ``mu_star_confidence`` (n,) [unit of the output per unit
+        probability]; ``first_order`` / ``total_order`` hold mu* normalised to sum 1, only for
+        ranking [1].
+    """
+    y = np.asarray(outputs, dtype=float)
+    result = morris_analyze.analyze(
+        unit_problem(inputs), unit_sample, y, num_resamples=method.resamples,
+        conf_level=method.confidence_level, num_levels=method.levels, seed=method.seed,
+    )
+    mu_star = np.asarray(result["mu_star"], dtype=float)
+    norm = float(np.sum(mu_star))
+    share = mu_star / norm if norm > 0 else np.zeros_like(mu_star)
+    return {
+        "mu_star": mu_star,
+        "mu": np.asarray(result["mu"], dtype=float),
+        "sigma": np.asarray(result["sigma"], dtype=float),
+        "mu_star_confidence": np.asarray(result["mu_star_conf"], dtype=float),
+        "first_order": share,
+        "total_order": share,
+        "mean": float(np.mean(y)),
+        "variance": float(np.var(y, ddof=1)),
+        "warnings": ["Morris screening: indices are mu* shares for ranking, not variance shares"],
+    }
