@@ -1,0 +1,168 @@
+"""Pieces shared by the post-processors: the metric record, the too-short error, windows."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from bogie_cli.errors import InputError
+
+__all__ = ["Metric", "RecordTooShort", "sliding_mean", "sliding_rms", "as_array"]
+
+
+@dataclass(frozen=True)
+class Metric:
+    """One scalar result of a post-processor.
+
+    Parameters
+    ----------
+    value : float
+        The metric, e.g. the maximum over measuring points or axles [``units``].
+    units : str
+        Unit of ``value`` and of the entries of ``per_point`` (``"1"`` for dimensionless) [-].
+    method : str
+        How it was computed, e.g. ``"EN 12299 N_MV, simplified method, 5 s blocks, 95th
+        percentile"`` [-].
+    limit : float or None
+        Admissible value in the same unit, if the standard gives one [``units``].
+    per_point : dict or None
+        Value per measuring point, axle or wheel, keyed by its name [``units``].
+    classification : str or None
+        Verbal class where the standard defines one (EN 12299 comfort class) [-].
+    """
+
+    value: float
+    units: str
+    method: str
+    limit: float | None = None
+    per_point: dict[str, float] | None = None
+    classification: str | None = None
+
+
+class RecordTooShort(InputError, ValueError):
+    """A record shorter than the window a standard prescribes (also a ``ValueError``)."""
+
+
+def as_array(x: object, name: str, ndim: int | None = None, last: int | None = None) -> np.ndarray:
+    """Convert to a finite float array and check its shape; raise ``InputError`` otherwise.
+
+    Parameters
+    ----------
+    x : array_like
+        Input [any unit].
+    name : str
+        Argument name used in the error message [-].
+    ndim : int or None
+        Required number of dimensions [-].
+    last : int or None
+        Required length of the last axis [-].
+
+    Returns
+    -------
+    numpy.ndarray
+        The array as float [unit of ``x``].
+    """
+    try:
+        arr = np.asarray(x, dtype=float)
+    except (TypeError, ValueError):
+        raise InputError(f"{name} must be a numeric array", field=name) from None
+    if ndim is not None and arr.ndim != ndim:
+        raise InputError(f"{name} must have {ndim} dimensions, got shape {arr.shape}", field=name)
+    if last is not None and arr.shape[-1] != last:
+        raise InputError(f"{name} must have length {last} along its last axis, got shape "
+                         f"{arr.shape}", field=name)
+    if not np.all(np.isfinite(arr)):
+        raise InputError(f"{name} contains NaN or infinite values", field=name)
+    return arr
+
+
+def _check_distance(distance: np.ndarray, n: int) -> np.ndarray:
+    s = as_array(distance, "distance", ndim=1)
+    if s.shape[0] != n:
+        raise InputError(f"distance has {s.shape[0]} samples but the signal has {n}",
+                         field="distance")
+    if n < 2 or np.any(np.diff(s) <= 0.0):
+        raise InputError("distance must increase strictly from sample to sample (speed > 0)",
+                         field="distance")
+    return s
+
+
+def sliding_mean(distance: np.ndarray, values: np.ndarray, window: float,
+                 step: float) -> tuple[np.ndarray, np.ndarray]:
+    """Mean of a signal over sliding windows of fixed length along the track.
+
+    The windows are ``[c - window/2, c + window/2]`` with centres ``c`` every ``step`` from the
+    first full window on. The mean is exact for a signal linear between samples: the running
+    integral (trapezoidal rule) is interpolated at the window ends and differenced, so a window
+    edge falling between samples is handled and the speed may vary along the record.
+
+    Parameters
+    ----------
+    distance : array_like
+        Distance along the track of each sample, strictly increasing, shape (n,) [m].
+    values : array_like
+        Signal, shape (n, ...) [any unit].
+    window : float
+        Window length [m].
+    step : float
+        Distance between window centres [m].
+
+    Returns
+    -------
+    centres : numpy.ndarray
+        Window centres, shape (n_windows,) [m].
+    means : numpy.ndarray
+        Window means, shape (n_windows, ...) [unit of ``values``].
+
+    Raises
+    ------
+    RecordTooShort
+        If the record covers less than one window.
+    """
+    v = as_array(values, "values")
+    s = _check_distance(distance, v.shape[0])
+    span = s[-1] - s[0]
+    if span < window:
+        raise RecordTooShort(
+            f"the record covers {span:.3g} m of track but the sliding window needs {window:g} m",
+            field="distance")
+    n_windows = int(np.floor((span - window) / step + 1e-9)) + 1
+    centres = s[0] + 0.5 * window + step * np.arange(n_windows)
+    flat = v.reshape(v.shape[0], -1)
+    increments = 0.5 * (flat[1:] + flat[:-1]) * np.diff(s)[:, None]
+    integral = np.vstack([np.zeros((1, flat.shape[1])), np.cumsum(increments, axis=0)])
+    lo = centres - 0.5 * window
+    hi = centres + 0.5 * window
+    # np.interp is 1-D; loop over the few channels (axles, wheels), never over samples.
+    means = np.empty((n_windows, flat.shape[1]))
+    for j in range(flat.shape[1]):
+        means[:, j] = (np.interp(hi, s, integral[:, j]) - np.interp(lo, s, integral[:, j])) / window
+    return centres, means.reshape((n_windows,) + v.shape[1:])
+
+
+def sliding_rms(distance: np.ndarray, values: np.ndarray, window: float,
+                step: float) -> tuple[np.ndarray, np.ndarray]:
+    """Root mean square over sliding windows along the track (see :func:`sliding_mean`).
+
+    Parameters
+    ----------
+    distance : array_like
+        Distance of each sample, strictly increasing, shape (n,) [m].
+    values : array_like
+        Signal, shape (n, ...) [any unit].
+    window : float
+        Window length [m].
+    step : float
+        Distance between window centres [m].
+
+    Returns
+    -------
+    centres : numpy.ndarray
+        Window centres [m].
+    rms : numpy.ndarray
+        Window RMS values, shape (n_windows, ...) [unit of ``values``].
+    """
+    v = as_array(values, "values")
+    centres, mean_square = sliding_mean(distance, v**2, window, step)
+    return centres, np.sqrt(np.maximum(mean_square, 0.0))
