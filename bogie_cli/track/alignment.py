@@ -211,13 +211,13 @@ class Alignment:
                 f"the run needs the track up to s = {last:.3f} m but the sections end at "
                 f"s = {self.end:.3f} m on a curve or with cant; add a transition and a tangent "
                 "at the end (the track may only continue as tangent past its last section)",
-                field="track.sections")
+                field="sections")
         if first < self.begin - eps and (self.curvature_start[0] != 0.0
                                           or self.superelevation_start[0] != 0.0):
             raise InputError(
                 f"the run needs the track from s = {first:.3f} m but the sections start at "
                 f"s = {self.begin:.3f} m on a curve or with cant; start with a tangent",
-                field="track.sections")
+                field="sections")
 
     def curvature(self, distance: np.ndarray | float) -> np.ndarray:
         """Curvature of the centre line, > 0 to the left (0 beyond the sections) [1/m].
@@ -345,7 +345,7 @@ def _end_values(section: Section, b: float, index: int) -> tuple[float, float]:
     if abs(section.cant) >= b:
         raise InputError(
             f"cant {section.cant} m must be smaller than the rail-centre distance {b} m",
-            field=f"track.sections.{index}.cant")
+            field=f"sections.{index}.cant")
     sign = 1.0 if section.direction == "left" else -1.0
     return sign / section.radius, -sign * section.cant
 
@@ -368,18 +368,18 @@ def resolve_alignment(sections: list[Section], rail_centre_distance: float = 1.5
     Alignment
         The resolved alignment.
     """
-    b = _positive(rail_centre_distance, "track.rail_centre_distance", "rail_centre_distance [m]")
+    b = _positive(rail_centre_distance, "rail_centre_distance", "rail_centre_distance [m]")
     if len(sections) == 0:
-        raise InputError("the track needs at least one section", field="track.sections")
+        raise InputError("the track needs at least one section", field="sections")
     for k, sec in enumerate(sections):
         if not isinstance(sec, Tangent | Curve | Transition):
-            raise InputError(f"unknown section {sec!r}", field=f"track.sections.{k}")
-        _positive(sec.length, f"track.sections.{k}.length", "section length [m]")
+            raise InputError(f"unknown section {sec!r}", field=f"sections.{k}")
+        _positive(sec.length, f"sections.{k}.length", "section length [m]")
         if isinstance(sec, Curve):
-            _positive(sec.radius, f"track.sections.{k}.radius", "curve radius [m]")
+            _positive(sec.radius, f"sections.{k}.radius", "curve radius [m]")
             if sec.direction not in ("left", "right"):
                 raise InputError("direction must be 'left' or 'right'",
-                                 field=f"track.sections.{k}.direction")
+                                 field=f"sections.{k}.direction")
     n = len(sections)
     k0 = np.zeros(n)
     k1 = np.zeros(n)
@@ -393,7 +393,7 @@ def resolve_alignment(sections: list[Section], rail_centre_distance: float = 1.5
                 raise InputError(
                     "two transitions side by side: a transition joins the tangent or curve "
                     "before it to the one after it; merge them or put a section between",
-                    field=f"track.sections.{k}")
+                    field=f"sections.{k}")
             k0[k], e0[k] = (0.0, 0.0) if prev is None else _end_values(prev, b, k - 1)
             k1[k], e1[k] = (0.0, 0.0) if nxt is None else _end_values(nxt, b, k + 1)
         else:

@@ -193,10 +193,11 @@ def fra_psd(omega: np.ndarray | float, channel: str, track_class: int) -> np.nda
     _check_level("fra", track_class)
     w2 = np.asarray(omega, dtype=float) ** 2
     wc2, ws2 = FRA_OMEGA_C**2, FRA_OMEGA_S**2
-    if channel == "vertical_level":
-        return FRA_K * FRA_AMPLITUDE_VERTICAL[track_class] * wc2 / (w2 * (w2 + wc2))
-    if channel == "lateral_alignment":
-        return FRA_K * FRA_AMPLITUDE_LATERAL[track_class] * wc2 / (w2 * (w2 + wc2))
+    with np.errstate(divide="ignore"):  # S -> inf at Omega = 0 is the model, not an error
+        if channel == "vertical_level":
+            return FRA_K * FRA_AMPLITUDE_VERTICAL[track_class] * wc2 / (w2 * (w2 + wc2))
+        if channel == "lateral_alignment":
+            return FRA_K * FRA_AMPLITUDE_LATERAL[track_class] * wc2 / (w2 * (w2 + wc2))
     return 4.0 * FRA_K * FRA_AMPLITUDE_VERTICAL[track_class] * wc2 / ((w2 + wc2) * (w2 + ws2))
 
 

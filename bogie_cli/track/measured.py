@@ -14,8 +14,10 @@ distance column stays in metres). Columns of channels that are switched off may 
 unknown columns are rejected (a misspelt name must not silently become zero).
 
 Resampling to the grid is linear interpolation (no anti-alias filter: a file sampled much finer
-than the grid step should be low-pass filtered first). The grid must lie inside the measured
-distance range; a run longer than the file is an error, not a silent zero-padding.
+than the grid step should be low-pass filtered first). The part of the grid at s >= 0 must lie
+inside the measured distance range (a run longer than the file is an error, not a silent
+zero-padding); grid points at s < 0 (trailing wheelsets at the start of a run) that precede the
+file are zero.
 """
 
 from __future__ import annotations
@@ -138,14 +140,17 @@ def resample_measured(distance: np.ndarray, values: dict[str, np.ndarray],
     Raises
     ------
     InputError
-        If the grid reaches outside the measured distance range.
+        If the grid at s >= 0 reaches outside the measured distance range.
     """
     grid = np.asarray(grid, dtype=float)
     tol = 1e-9 * max(1.0, abs(distance[-1]))
-    if grid.size and (grid.min() < distance[0] - tol or grid.max() > distance[-1] + tol):
+    needed = grid[grid >= 0.0]
+    if needed.size and (needed.min() < distance[0] - tol or needed.max() > distance[-1] + tol):
         raise InputError(
-            f"the run needs irregularities on s = {grid.min():.3f} .. {grid.max():.3f} m but the "
-            f"file covers s = {distance[0]:.3f} .. {distance[-1]:.3f} m; shorten the run or "
+            f"the run needs irregularities on s = {needed.min():.3f} .. {needed.max():.3f} m but "
+            f"the file covers s = {distance[0]:.3f} .. {distance[-1]:.3f} m; shorten the run or "
             "extend the file", file=file, field="distance")
-    return {name: (np.interp(grid, distance, values[name]) if name in values
+    # Before the start of the track (s < 0, trailing wheelsets at t = 0) and before the file's
+    # first sample the track is taken as ideal (zero).
+    return {name: (np.interp(grid, distance, values[name], left=0.0) if name in values
                    else np.zeros_like(grid)) for name in CHANNELS}
