@@ -54,6 +54,7 @@ __all__ = [
 ]
 
 _Q_BUTTERWORTH = 1.0 / math.sqrt(2.0)
+_START_PAD_DURATION = 10.0  # odd-reflection padding: 18 time constants of the 0.4 Hz pole [s]
 
 
 @dataclass(frozen=True)
@@ -363,8 +364,12 @@ def apply_weighting(x: np.ndarray, sample_rate: float, name: str,
         The bilinear-transformed second-order sections of :func:`digital_sos`, applied causally
         as a measuring instrument would (within 1 % of the analog gain below about fs/10).
 
-    Both start from the steady state of the first sample, so a constant offset (quasi-static
-    curving acceleration) does not excite the high-pass transient.
+    Start-up: the record is preceded by its odd reflection about the first sample (up to 10 s,
+    as ``scipy.signal.filtfilt`` pads), and the filter starts from the steady state of the first
+    padded sample. The filter then enters the record as if it had been running: value and slope
+    are continuous at the start, a constant offset (quasi-static curving acceleration) does not
+    excite the high-pass, and a sine is continued exactly. The start-up transient of the
+    simulation itself is not removed; drop it from the record before calling.
 
     Parameters
     ----------
@@ -389,15 +394,21 @@ def apply_weighting(x: np.ndarray, sample_rate: float, name: str,
         signal is not finite.
     """
     arr = _as_signal(x)
+    if method not in ("fft", "iir"):
+        raise InputError(f"filter method must be 'fft' or 'iir', got '{method}'", field="method")
+    _check_sample_rate(sample_rate, minimum_sample_rate(name), f"weighting {name}")
+    n_pad = int(min(arr.shape[0] - 1, round(_START_PAD_DURATION * sample_rate)))
+    padded = np.concatenate([2.0 * arr[:1] - arr[n_pad:0:-1], arr], axis=0)
     if method == "iir":
         sos = digital_sos(name, sample_rate)
         zi = signal.sosfilt_zi(sos)
-        zi = zi.reshape(zi.shape + (1,) * (arr.ndim - 1)) * arr[0][None, None, ...]
-        y, _ = signal.sosfilt(sos, arr, axis=0, zi=zi)
-        return y
-    if method != "fft":
-        raise InputError(f"filter method must be 'fft' or 'iir', got '{method}'", field="method")
-    _check_sample_rate(sample_rate, minimum_sample_rate(name), f"weighting {name}")
+        zi = zi.reshape(zi.shape + (1,) * (arr.ndim - 1)) * padded[0][None, None, ...]
+        y, _ = signal.sosfilt(sos, padded, axis=0, zi=zi)
+        return y[n_pad:]
+    return _fft_weighting(padded, sample_rate, name)[n_pad:]
+
+
+def _fft_weighting(arr: np.ndarray, sample_rate: float, name: str) -> np.ndarray:
     n = arr.shape[0]
     n_fft = int(2 ** math.ceil(math.log2(n + int(30.0 * sample_rate))))
     offset = arr[0]
