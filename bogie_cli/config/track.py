@@ -171,7 +171,7 @@ def _plain_sections(config: TrackConfig):
 
 def build_track_tables(config: TrackConfig, length: float, step: float, seed: int,
                        base_dir: str | Path | None = None, start: float = 0.0,
-                       file: str | Path | None = None) -> TrackTables:
+                       file: str | Path | None = None, field_prefix: str = "") -> TrackTables:
     """Sample a validated track on a uniform grid (adapter to ``track.build.build_tables``).
 
     Parameters
@@ -190,6 +190,9 @@ def build_track_tables(config: TrackConfig, length: float, step: float, seed: in
         Track distance of the first sample (negative for trailing wheelsets) [m].
     file : str or Path, optional
         Track (or scenario) file named in error messages.
+    field_prefix : str
+        Dotted path of the track inside ``file`` (``"track"`` for a scenario with the track
+        embedded), prefixed to the field of errors [-].
 
     Returns
     -------
@@ -217,8 +220,12 @@ def build_track_tables(config: TrackConfig, length: float, step: float, seed: in
                             gauge=config.gauge, rail_centre_distance=config.rail_centre_distance,
                             irregularities=spec, base_dir=base_dir)
     except InputError as error:
-        if error.file is None and file is not None:
-            raise InputError(error.message, file=str(file), field=error.field) from None
+        if error.file is None and (file is not None or field_prefix):
+            field = error.field
+            if field_prefix:
+                field = f"{field_prefix}.{field}" if field else field_prefix
+            raise InputError(error.message, file=None if file is None else str(file),
+                             field=field) from None
         raise
 
 

@@ -144,3 +144,26 @@ class TrackTables:
         with np.errstate(divide="ignore"):
             radius = np.where(kappa != 0.0, 1.0 / np.where(kappa != 0.0, kappa, 1.0), np.inf)
         return radius
+
+    def rail_irregularities(self) -> tuple[np.ndarray, np.ndarray]:
+        """Per-rail irregularities from the track-centre channels (side 0 = left, 1 = right).
+
+        ``lateral[:, 0] = lateral_alignment + gauge_deviation / 2`` (left rail moves left when
+        the gauge widens), ``lateral[:, 1] = lateral_alignment - gauge_deviation / 2``,
+        ``vertical[:, 0] = vertical_level + cross_level / 2``,
+        ``vertical[:, 1] = vertical_level - cross_level / 2``.
+
+        Returns
+        -------
+        lateral : ndarray, shape (n, 2)
+            Lateral rail displacement, + left [m].
+        vertical : ndarray, shape (n, 2)
+            Vertical rail displacement, + up [m].
+        """
+        half_gauge = 0.5 * self.gauge_deviation
+        half_cross = 0.5 * self.cross_level
+        lateral = np.column_stack((self.lateral_alignment + half_gauge,
+                                   self.lateral_alignment - half_gauge))
+        vertical = np.column_stack((self.vertical_level + half_cross,
+                                    self.vertical_level - half_cross))
+        return lateral, vertical

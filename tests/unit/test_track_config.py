@@ -103,6 +103,10 @@ def test_builder_errors_name_the_track_file(tmp_path):
     with pytest.raises(InputError) as info:
         build_track_tables(config, length=100.0, step=0.5, seed=0, file=path)
     assert info.value.file == str(path) and info.value.field == "sections"
+    with pytest.raises(InputError) as info:
+        build_track_tables(config, length=100.0, step=0.5, seed=0, file="s.yaml",
+                           field_prefix="track")
+    assert info.value.file == "s.yaml" and info.value.field == "track.sections"
     path = _yaml(tmp_path, {"sections": [{"type": "tangent", "length": 10.0}],
                             "irregularities": {"type": "measured", "file": "absent.csv"}})
     with pytest.raises(InputError) as info:

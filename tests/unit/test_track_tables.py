@@ -53,3 +53,15 @@ def test_fade_in_is_a_raised_cosine():
     s = np.array([-1.0, 0.0, 25.0, 50.0, 80.0])
     # (1 - cos(pi s / L)) / 2 at s = L/2 is 0.5 exactly; 0 before 0 and 1 after L.
     np.testing.assert_allclose(fade_in_factor(s, 50.0), [0.0, 0.0, 0.5, 1.0, 1.0], atol=1e-15)
+
+
+def test_rail_irregularities_recombine_to_the_centre_channels():
+    t = _tables()
+    lateral, vertical = t.rail_irregularities()
+    # Definitions of CONVENTIONS: cross level = left minus right rail height, gauge deviation =
+    # (left - right) lateral rail position for y to the left; mean = alignment / level.
+    np.testing.assert_allclose(vertical[:, 0] - vertical[:, 1], t.cross_level, atol=1e-18)
+    np.testing.assert_allclose(lateral[:, 0] - lateral[:, 1], t.gauge_deviation, atol=1e-18)
+    np.testing.assert_allclose(lateral.mean(axis=1), t.lateral_alignment, atol=1e-18)
+    np.testing.assert_allclose(vertical.mean(axis=1), t.vertical_level, atol=1e-18)
+
