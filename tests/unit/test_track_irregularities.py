@@ -137,3 +137,20 @@ def test_bad_spectrum_level_and_band_raise_input_error():
     with pytest.raises(InputError) as info:
         synthesise_irregularities("fra", 6, s, seed=0, wavelength_min=50.0, wavelength_max=20.0)
     assert info.value.field == "irregularities.wavelength_max"
+
+
+def test_fft_synthesis_equals_the_defining_harmonic_sum():
+    # The FFT evaluation must equal x(s) = sum_k a_k cos(2 pi k s / P + phi_k) with the same
+    # phases (drawn first from the same generator). Only the linear interpolation from the
+    # internal grid (step <= 3/64 m) differs: worst case (pi h / lambda_min)^2 / 8 of the
+    # amplitude at 3 m, i.e. < 1e-3 of the rms; checked at 2e-3 rms.
+    from bogie_cli.track.irregularities import harmonic_amplitudes, synthesise_channel
+
+    psd = spectrum_psd("erri_b176", "high", "lateral_alignment")
+    s = np.arange(-50.0, 150.0, 0.37)
+    x = synthesise_channel(psd, s, np.random.default_rng(8))
+    index, amplitude = harmonic_amplitudes(psd, 3.0, 150.0, 10_000.0)
+    phase = np.random.default_rng(8).uniform(0.0, 2.0 * np.pi, size=index.size)
+    direct = (amplitude[:, None] * np.cos(2 * np.pi * index[:, None] / 10_000.0 * s[None, :]
+                                          + phase[:, None])).sum(axis=0)
+    np.testing.assert_allclose(x, direct, atol=2e-3 * np.std(direct))
