@@ -14,7 +14,9 @@ from bogie_cli.track.irregularities import (
     band_variance,
     erri_b176_coefficients,
     erri_b176_psd,
+    harmonic_amplitudes,
     spectrum_psd,
+    synthesise_channel,
     synthesise_irregularities,
 )
 
@@ -144,8 +146,6 @@ def test_fft_synthesis_equals_the_defining_harmonic_sum():
     # phases (drawn first from the same generator). Only the linear interpolation from the
     # internal grid (step <= 3/64 m) differs: worst case (pi h / lambda_min)^2 / 8 of the
     # amplitude at 3 m, i.e. < 1e-3 of the rms; checked at 2e-3 rms.
-    from bogie_cli.track.irregularities import harmonic_amplitudes, synthesise_channel
-
     psd = spectrum_psd("erri_b176", "high", "lateral_alignment")
     s = np.arange(-50.0, 150.0, 0.37)
     x = synthesise_channel(psd, s, np.random.default_rng(8))
