@@ -8,7 +8,7 @@ what Vollebregt's CONTACT (subroutine ``linrol``) does, so that our numbers agre
 * linear interpolation in ``g = min(a/b, b/a)`` between table rows (separate tables for a < b
   and a > b);
 * in nu, ``1/C`` is the quadratic through the values at nu = 0, 0.25, 0.5 (Lagrange);
-* for ``g < 0.101`` the slender-ellipse asymptotes (Kalker) replace the table.
+* for ``g < 0.1`` the slender-ellipse asymptotes (Kalker) replace the table.
 
 Linear creep forces (on the wheel, opposing the creepage; Kalker's convention):
 
@@ -79,8 +79,10 @@ _TABLE_A_GT_B = (
 #: nu=0/0.25/0.5] [-].
 KALKER_TABLE_E3 = np.array([_TABLE_A_LT_B, _TABLE_A_GT_B], dtype=float)
 
-#: Below this g the asymptotes are used (as in CONTACT's linrol).
-_ASYMPTOTE_LIMIT = 0.101
+#: Below this g the asymptotes are used. REFERENCES 3.1 (and its nu = 0.28 row) use the table at
+#: g = 0.1 itself; CONTACT's source switches at 0.101, which differs only for 0.1 <= g < 0.101.
+#: The 1e-12 keeps g = 1/(1/0.1) (round-off) on the table side.
+_ASYMPTOTE_LIMIT = 0.1 - 1.0e-12
 
 
 @njit(cache=True)
