@@ -93,9 +93,10 @@ def sliding_mean(distance: np.ndarray, values: np.ndarray, window: float,
     """Mean of a signal over sliding windows of fixed length along the track.
 
     The windows are ``[c - window/2, c + window/2]`` with centres ``c`` every ``step`` from the
-    first full window on. The mean is exact for a signal linear between samples: the running
-    integral (trapezoidal rule) is interpolated at the window ends and differenced, so a window
-    edge falling between samples is handled and the speed may vary along the record.
+    first full window on. The mean is exact for the signal interpolated linearly between
+    samples: the running integral (trapezoidal rule) is evaluated exactly at the window ends and
+    differenced, so a window edge falling between samples is handled and the speed may vary
+    along the record.
 
     Parameters
     ----------
@@ -132,13 +133,19 @@ def sliding_mean(distance: np.ndarray, values: np.ndarray, window: float,
     flat = v.reshape(v.shape[0], -1)
     increments = 0.5 * (flat[1:] + flat[:-1]) * np.diff(s)[:, None]
     integral = np.vstack([np.zeros((1, flat.shape[1])), np.cumsum(increments, axis=0)])
-    lo = centres - 0.5 * window
-    hi = centres + 0.5 * window
-    # np.interp is 1-D; loop over the few channels (axles, wheels), never over samples.
-    means = np.empty((n_windows, flat.shape[1]))
-    for j in range(flat.shape[1]):
-        means[:, j] = (np.interp(hi, s, integral[:, j]) - np.interp(lo, s, integral[:, j])) / window
-    return centres, means.reshape((n_windows,) + v.shape[1:])
+    upper = _running_integral_at(s, flat, integral, centres + 0.5 * window)
+    lower = _running_integral_at(s, flat, integral, centres - 0.5 * window)
+    return centres, ((upper - lower) / window).reshape((n_windows,) + v.shape[1:])
+
+
+def _running_integral_at(s: np.ndarray, v: np.ndarray, integral: np.ndarray,
+                         points: np.ndarray) -> np.ndarray:
+    """Integral from s[0] to each point of the piecewise-linear interpolant of v (exact)."""
+    i = np.clip(np.searchsorted(s, points, side="right") - 1, 0, s.size - 2)
+    h = s[i + 1] - s[i]
+    u = np.clip(points - s[i], 0.0, h)[:, None]
+    slope = (v[i + 1] - v[i]) / h[:, None]
+    return integral[i] + v[i] * u + 0.5 * slope * u**2
 
 
 def sliding_rms(distance: np.ndarray, values: np.ndarray, window: float,
