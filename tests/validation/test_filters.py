@@ -1,6 +1,6 @@
 """Comfort weightings and safety filters against published test vectors and analytic gains.
 
-Sources (copied from /work/shared/reference/REFERENCES.md into this file, numbers only):
+Sources (copied from /work/shared/reference/REFERENCES.md into tests/data/post/, numbers only):
 - 5.1 ISO 2631-1 Wk, Wd at exact one-third-octave centres [V] (formula cross-checked against a
   public WK_TABLE);
 - 5.2 EN 12299 Wb (comfpy Qs), Wb (ISO 2631-4 / BS 6841 Qs), Wc, Wd, Wp at nominal frequencies
@@ -11,6 +11,8 @@ rounding plus margin (stricter than the 1e-3 the brief asks for).
 """
 
 from __future__ import annotations
+
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -30,34 +32,20 @@ from bogie_cli.post.filters import (
 
 TABLE_TOL = 1.0e-4  # 4-decimal tables: rounding 5e-5, plus margin
 
-# REFERENCES 5.1, f = 10^(n/10) Hz, n = -10 .. 19.
-ISO_WK = [0.0312, 0.0493, 0.0776, 0.1207, 0.1832, 0.2644, 0.3504, 0.4188, 0.4588, 0.4767,
-          0.4825, 0.4846, 0.4935, 0.5308, 0.6335, 0.8071, 0.9648, 1.0392, 1.0544, 1.0374,
-          0.9884, 0.8989, 0.7743, 0.6373, 0.5103, 0.4031, 0.3160, 0.2451, 0.1857, 0.1339]
-ISO_WD = [0.0624, 0.0987, 0.1553, 0.2420, 0.3682, 0.5330, 0.7097, 0.8540, 0.9443, 0.9914,
-          1.0110, 1.0071, 0.9707, 0.8913, 0.7733, 0.6398, 0.5143, 0.4081, 0.3226, 0.2550,
-          0.2017, 0.1597, 0.1266, 0.1004, 0.0796, 0.0630, 0.0496, 0.0387, 0.0295, 0.0213]
-
-# REFERENCES 5.2 and 5.3, nominal frequencies.
-NOMINAL = [0.5, 1, 2, 4, 5, 6.3, 8, 10, 16, 20, 31.5, 63]
-EN12299 = {
-    "Wb": [0.3354, 0.3911, 0.4367, 0.8218, 0.9570, 1.0309, 1.0559, 1.0484, 0.9183, 0.7979,
-           0.5309, 0.2450],
-    "Wb_iso2631_4": [0.3342, 0.3853, 0.4173, 0.8891, 1.0253, 1.0546, 1.0251, 0.9745, 0.8103,
-                     0.7076, 0.4923, 0.2393],
-    "Wc": [0.8431, 0.9910, 1.0117, 1.0238, 1.0128, 0.9743, 0.8909, 0.7762, 0.5118, 0.4088,
-           0.2560, 0.1185],
-    "Wd": [0.8528, 1.0110, 0.8902, 0.5119, 0.4091, 0.3231, 0.2531, 0.2017, 0.1254, 0.1002,
-           0.0632, 0.0295],
-    "Wp": [1.0125, 1.0239, 0.8910, 0.5119, 0.4091, 0.3231, 0.2531, 0.2017, 0.1254, 0.1002,
-           0.0632, 0.0295],
-}
-SPERLING_BZ = [0.3366, 0.4891, 0.6101, 0.7728, 0.8128, 0.7751, 0.6393, 0.4930, 0.2768, 0.2140,
-               0.1305, 0.0639]
+DATA = Path(__file__).resolve().parents[1] / "data" / "post"
+# tests/data/post/*.csv: copied from REFERENCES.md 5.1-5.3 (provenance in tests/data/README.md).
+_ISO = np.genfromtxt(DATA / "iso2631_wk_wd.csv", delimiter=",", names=True, skip_header=2)
+ISO_WK, ISO_WD, ISO_N = _ISO["wk"], _ISO["wd"], _ISO["n"]
+_EN = np.genfromtxt(DATA / "en12299_sperling_weightings.csv", delimiter=",", names=True,
+                    skip_header=2)
+NOMINAL = _EN["frequency_hz"]
+EN12299 = {name: _EN[name] for name in ("Wb", "Wb_iso2631_4", "Wc", "Wd", "Wp")}
+SPERLING_BZ = _EN["Bz"]
 
 
 def test_iso2631_wk_wd_test_vectors():
-    f = 10.0 ** (np.arange(-10, 20) / 10.0)
+    f = 10.0 ** (ISO_N / 10.0)  # exact centres, as the table was evaluated
+    assert ISO_N.size == 30
     # REFERENCES 5.1 [V]; 4-decimal table -> 1e-4.
     np.testing.assert_allclose(weighting_magnitude("Wk", f), ISO_WK, rtol=0, atol=TABLE_TOL)
     np.testing.assert_allclose(weighting_magnitude("Wd", f), ISO_WD, rtol=0, atol=TABLE_TOL)
@@ -85,7 +73,7 @@ def test_sperling_bz_by_values():
     # REFERENCES 5.3 [S] Bz values (4 decimals -> 1e-4); By = 1.25 Bz by definition.
     np.testing.assert_allclose(sperling_magnitude(NOMINAL), SPERLING_BZ, atol=TABLE_TOL)
     np.testing.assert_allclose(sperling_magnitude(NOMINAL, "lateral"),
-                               1.25 * np.asarray(SPERLING_BZ), atol=1.25 * TABLE_TOL)
+                               1.25 * SPERLING_BZ, atol=1.25 * TABLE_TOL)
     # The rational filter used for time signals must have exactly the published magnitude
     # (algebraic identity; 1e-12 is round-off).
     f = np.linspace(0.05, 100.0, 400)

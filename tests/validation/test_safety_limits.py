@@ -8,6 +8,8 @@ Nadal: Y/Q = (tan g - mu) / (1 + mu tan g). Prud'homme: (sum Y)lim = alpha (10 +
 
 from __future__ import annotations
 
+from pathlib import Path
+
 import numpy as np
 import pytest
 
@@ -21,20 +23,12 @@ from bogie_cli.post.safety import (
 
 DEG = np.pi / 180.0
 
-NADAL = [  # (flange angle deg, mu, Y/Q), REFERENCES 2.3
-    (68.0, 0.30, 1.2482),
-    (70.0, 0.25, 1.4805),
-    (70.0, 0.30, 1.3416),
-    (70.0, 0.36, 1.2003),
-    (75.0, 0.36, 1.4389),
-]
-
-PRUDHOMME = [  # (P0 kN, alpha = 1, alpha = 0.85) in kN, REFERENCES 2.3
-    (100.0, 43.33, 36.83),
-    (160.0, 63.33, 53.83),
-    (200.0, 76.67, 65.17),
-    (225.0, 85.00, 72.25),
-]
+# tests/data/post/nadal_prudhomme.csv: copied from REFERENCES.md 2.3 (see tests/data/README.md).
+_ROWS = [line.split(",") for line in
+         (Path(__file__).resolve().parents[1] / "data" / "post" / "nadal_prudhomme.csv")
+         .read_text().splitlines() if line and not line.startswith(("#", "kind"))]
+NADAL = [(float(a), float(b), float(v)) for kind, a, b, v in _ROWS if kind == "nadal"]
+PRUDHOMME = [(float(a), float(b), float(v)) for kind, a, b, v in _ROWS if kind == "prudhomme"]
 
 
 @pytest.mark.parametrize(("angle", "mu", "expected"), NADAL)
@@ -43,13 +37,16 @@ def test_nadal_table(angle, mu, expected):
     assert float(nadal_limit(angle * DEG, mu)) == pytest.approx(expected, rel=1e-4)
 
 
-@pytest.mark.parametrize(("p0_kn", "passenger", "freight"), PRUDHOMME)
-def test_prudhomme_table(p0_kn, passenger, freight):
+@pytest.mark.parametrize(("p0_kn", "alpha", "expected_kn"), PRUDHOMME)
+def test_prudhomme_table(p0_kn, alpha, expected_kn):
     # REFERENCES 2.3 [D] (alpha = 0.85 for freight is [U] as a rule, but the arithmetic is
     # what is checked); SI inside: P0 in N, limit in N; 2-decimal kN table -> relative 1e-4.
-    assert float(prudhomme_limit(p0_kn * 1e3)) == pytest.approx(passenger * 1e3, rel=1e-4)
-    assert float(prudhomme_limit(p0_kn * 1e3, alpha=0.85)) == pytest.approx(freight * 1e3,
-                                                                            rel=1e-4)
+    assert float(prudhomme_limit(p0_kn * 1e3, alpha=alpha)) == pytest.approx(expected_kn * 1e3,
+                                                                              rel=1e-4)
+
+
+def test_tables_are_complete():
+    assert len(NADAL) == 5 and len(PRUDHOMME) == 8
 
 
 def test_static_axle_load_thesis_eq7():
