@@ -16,9 +16,10 @@ Processing (REFERENCES 7, GENSYS course page [S]; limits are [U] there):
 * running stability, simplified method: bogie-frame lateral acceleration, same filter and
   windows; rms limit (12 - m+/5)/2 m/s^2 and peak limit 12 - m+/5 m/s^2 with m+ the bogie mass
   in t (REFERENCES 7, [U]: not checked against the standard).
-* derailment quotient (thesis Eq. 11-12): Y/Q per wheel with Y taken positive towards the
-  flange of that wheel (outwards: -Y on the left wheel, +Y on the right wheel), 20 Hz, 2 m
-  sliding mean every 0.5 m, 99.85 % percentile, maximum over wheels; limit 0.8.
+* derailment quotient (thesis Eq. 11-12): Y/Q per wheel with Y taken positive when the rail
+  pushes the wheel towards the track centre (flange contact: -Y on the left wheel, +Y on the
+  right wheel), 20 Hz, 2 m sliding mean every 0.5 m, 99.85 % percentile, maximum over wheels;
+  limit 0.8.
 
 The low-pass and band-pass are zero-phase Butterworth filters (forward-backward), see
 :mod:`bogie_cli.post.filters`.
@@ -178,8 +179,10 @@ def derailment_quotient(distance: np.ndarray, lateral_force: np.ndarray,
                         minimum_vertical_force: float = 1.0) -> tuple[float, np.ndarray]:
     """Derailment quotient (Y/Q)_2m,99.85% per wheel and its maximum, thesis Eq. 11-12.
 
-    Y is counted positive towards the wheel's flange (-Y for the left wheel, +Y for the right),
-    so a flange-climbing wheel has a positive quotient. Q below ``minimum_vertical_force``
+    Y is counted with the flange-contact sign: positive when the rail pushes the wheel towards
+    the track centre, i.e. when the wheel presses its flange against its rail (-Y for the left
+    wheel, +Y for the right wheel in the track frame), so a flange-climbing wheel has a positive
+    quotient and only the upper (99.85 %) tail is assessed. Q below ``minimum_vertical_force``
     (wheel lift) is replaced by that value: the quotient then becomes very large, which flags
     the unloaded wheel instead of dividing by zero.
 
@@ -453,7 +456,7 @@ def safety_metrics(distance: np.ndarray, lateral_force: np.ndarray, vertical_for
         "stability_rms_limit": Metric(0.5 * tsf_limit, "N",
                                       "half the Prud'homme limit (thesis Eq. 9)"),
         "derailment_quotient": Metric(
-            yq, "1", "EN 14363 (Y/Q)_2m: Y towards the flange over Q, 20 Hz low-pass, 2 m "
+            yq, "1", "EN 14363 (Y/Q)_2m: Y (flange-contact sign) over Q, 20 Hz low-pass, 2 m "
             "sliding mean every 0.5 m, 99.85 % percentile, maximum over wheels (thesis Eq. 12)",
             limit=DERAILMENT_QUOTIENT_LIMIT,
             per_point=dict(zip(wheels, map(float, yq_wheel.ravel()), strict=True))),
