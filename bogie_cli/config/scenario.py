@@ -105,6 +105,13 @@ class ScenarioConfig(StrictModel):
         None, units="s", gt=0, description="Time to run (give this or distance)"
     )
     seed: int = Field(0, ge=0, description="Seed of every random draw in the run [1]")
+    track_step: float = quantity(
+        0.25,
+        units="m",
+        gt=0,
+        description="Grid step of the sampled track (curvature, cant, irregularities) the "
+        "engine interpolates",
+    )
     solver: SolverConfig = SolverConfig()
     post: PostSettings = PostSettings()
 

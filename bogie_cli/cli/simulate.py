@@ -1,0 +1,38 @@
+"""``bogie simulate SCENARIO -o RESULT.h5``: one run, one self-describing HDF5 file."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import typer
+
+from bogie_cli.cli.common import SetOption, parse_overrides
+
+
+def register(app: typer.Typer) -> None:
+    """Add the ``simulate`` command."""
+
+    @app.command("simulate")
+    def simulate(
+        scenario: Path = typer.Argument(..., help="Scenario YAML file."),
+        output: Path = typer.Option(None, "-o", "--output",
+                                    help="Result file (default: <scenario name>.h5 here)."),
+        overrides: list[str] = SetOption,
+        seed: int = typer.Option(None, "--seed", help="Replace the scenario's seed."),
+        quiet: bool = typer.Option(False, "--quiet", "-q", help="Print nothing on success."),
+    ) -> None:
+        """Simulate a scenario, post-process comfort/safety/wear, write the result file.
+
+        Exit code 3 when the simulation diverged (the file is written with status 'failed').
+        """
+        from bogie_cli.simulation import simulate_to_file
+
+        target = output if output is not None else Path(scenario.stem + ".h5")
+        outcome = simulate_to_file(scenario, target, parse_overrides(overrides), seed)
+        if outcome.status != "ok":
+            typer.echo(f"bogie: simulation failed: {outcome.reason}; wrote {target}", err=True)
+            raise typer.Exit(3)
+        if not quiet:
+            typer.echo(f"wrote {target} ({len(outcome.metrics)} metrics)")
+            for group, why in outcome.skipped.items():
+                typer.echo(f"note: {group} metrics not computed: {why}")

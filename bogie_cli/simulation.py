@@ -1,0 +1,347 @@
+"""The one orchestrator of a run: scenario -> track + model -> engine -> metrics -> HDF5 file.
+
+Used by ``bogie simulate`` and, through :func:`evaluate_scenario_metrics`, by every study. A
+diverging run is not an exception here: its outcome carries ``status = "failed"`` and the reason;
+the result file is still written (with the time histories up to the stop), and studies record the
+design as failed.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Mapping
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from bogie_cli.config.scenario import LoadedScenario, load_scenario
+from bogie_cli.errors import InputError, SimulationDiverged
+from bogie_cli.post.common import Metric, RecordTooShort
+
+#: Margin of track sampled behind the last and ahead of the first body [m].
+TRACK_MARGIN = 10.0
+
+#: Rate names of DOF quantities, for the stored state histories.
+_RATE_NAMES = {
+    "longitudinal_displacement": "longitudinal_velocity",
+    "lateral_displacement": "lateral_velocity",
+    "vertical_displacement": "vertical_velocity",
+    "roll_angle": "roll_rate",
+    "pitch_angle": "pitch_rate",
+    "yaw_angle": "yaw_rate",
+}
+
+_DESCRIPTIONS = {
+    "lateral_force": ("N", "Y: lateral force of the rail on the wheel in track y (creep + normal "
+                      "force + flange)"),
+    "vertical_force": ("N", "Q: vertical wheel force, static + dynamic, > 0 in compression"),
+    "creep_force_longitudinal": ("N", "Longitudinal creep force F_xi in the contact plane"),
+    "creep_force_lateral": ("N", "Lateral creep force F_eta in the contact plane"),
+    "spin_moment": ("N m", "Spin creep moment M_xi_eta"),
+    "creepage_longitudinal": ("1", "Longitudinal creepage nu_xi"),
+    "creepage_lateral": ("1", "Lateral creepage nu_eta"),
+    "creepage_spin": ("1/m", "Spin creepage phi_xi_eta"),
+    "normal_force": ("N", "Normal contact force"),
+    "wheel_rail_lateral_displacement": ("m", "Lateral displacement of the wheel relative to its "
+                                        "rail"),
+}
+
+_OUTPUT_FIELDS = {
+    "lateral_force": "lateral_force",
+    "vertical_force": "vertical_force",
+    "creep_force_longitudinal": "longitudinal_creep_force",
+    "creep_force_lateral": "lateral_creep_force",
+    "spin_moment": "spin_moment",
+    "creepage_longitudinal": "longitudinal_creepage",
+    "creepage_lateral": "lateral_creepage",
+    "creepage_spin": "spin_creepage",
+    "normal_force": "normal_force",
+    "wheel_rail_lateral_displacement": "wheel_rail_lateral_displacement",
+}
+
+
+@dataclass
+class RunOutcome:
+    """What one run produced.
+
+    Attributes
+    ----------
+    output : SimulationOutput
+        Time histories (up to the stop for a failed run).
+    metrics : dict of str to Metric
+        ``"group.name"`` -> metric; empty groups are listed in ``skipped``.
+    status : str
+        ``"ok"`` or ``"failed"``.
+    reason : str
+        Why a failed run stopped.
+    skipped : dict of str to str
+        Metric group -> why it was not computed (e.g. a record too short for EN 12299 blocks).
+    track : TrackTables
+        The sampled track the run used.
+    topology : Topology
+        The vehicle topology (body names and offsets) the run used.
+    """
+
+    output: Any
+    metrics: dict[str, Metric]
+    status: str
+    reason: str
+    skipped: dict[str, str] = field(default_factory=dict)
+    track: Any = None
+    topology: Any = None
+
+    def metric_values(self) -> dict[str, float]:
+        """``{"comfort.nmv": value, ...}`` for studies [SI units of each metric]."""
+        return {name: float(metric.value) for name, metric in self.metrics.items()}
+
+
+def build_model(loaded: LoadedScenario):
+    """Sample the track over the run and assemble the vehicle on it.
+
+    Returns
+    -------
+    model : AssembledModel
+        Kernel arrays of the vehicle on the sampled track.
+    tables : TrackTables
+        The sampled track.
+    """
+    from bogie_cli.config.track import build_track_tables
+    from bogie_cli.engine.assembly import assemble, build_topology
+
+    config = loaded.config
+    topology = build_topology(config.vehicle, 0.5 * config.track.rail_centre_distance)
+    offsets = np.array([body[4] for body in topology.bodies], dtype=float)
+    rear, front = float(offsets.min()), float(offsets.max())
+    start = rear - TRACK_MARGIN
+    length = config.run_distance + front + TRACK_MARGIN - start
+    tables = build_track_tables(
+        config.track,
+        length=length,
+        step=config.track_step,
+        seed=config.seed,
+        base_dir=loaded.base_dir,
+        start=start,
+        file=str(loaded.source) if loaded.source else None,
+        field_prefix="track",
+    )
+    return assemble(topology, tables), tables
+
+
+def compute_metrics(output: Any, loaded: LoadedScenario) -> tuple[dict[str, Metric], dict]:
+    """Comfort, safety and wear metrics of a run, after the settle distance.
+
+    Returns
+    -------
+    metrics : dict of str to Metric
+        Keyed ``"comfort.nmv"``, ``"safety.track_shift_force"``, ``"wear.energy_rms"`` ...
+    skipped : dict of str to str
+        Groups that could not be computed and why.
+    """
+    from bogie_cli.post.comfort import comfort_metrics
+    from bogie_cli.post.safety import safety_metrics
+    from bogie_cli.post.wear import wear_metrics
+
+    config = loaded.config
+    post = config.post
+    sample_rate = float(config.solver.output_rate)
+    keep = output.distance >= output.distance[0] + post.settle_distance
+    metrics: dict[str, Metric] = {}
+    skipped: dict[str, str] = {}
+
+    def add(group: str, computed: dict[str, Metric]) -> None:
+        for name, metric in computed.items():
+            metrics[f"{group}.{name}"] = metric
+
+    if np.count_nonzero(keep) < 2:
+        return metrics, {"all": "the run is shorter than the settle distance"}
+    if output.carbody_acceleration.shape[1] > 0:
+        try:
+            add("comfort", comfort_metrics(output.carbody_acceleration[keep], sample_rate,
+                                           list(output.carbody_points)))
+        except RecordTooShort as error:
+            skipped["comfort"] = str(error)
+    else:
+        skipped["comfort"] = "the model has no car body"
+    bogie_mass = None
+    bogie_acc = None
+    if output.bogie_lateral_acceleration.shape[1] > 0:
+        bogie_acc = output.bogie_lateral_acceleration[keep]
+        bogie_mass = float(config.vehicle.bogie_frame.mass)
+    try:
+        add("safety", safety_metrics(
+            output.distance[keep], output.lateral_force[keep], output.vertical_force[keep],
+            float(output.static_axle_load), sample_rate,
+            hunting_frequency=post.safety.hunting_frequency,
+            bogie_lateral_acceleration=bogie_acc, bogie_mass=bogie_mass,
+            alpha=1.0 if post.safety.vehicle_category == "passenger" else 0.85))
+    except RecordTooShort as error:
+        skipped["safety"] = str(error)
+    try:
+        add("wear", wear_metrics(
+            output.time[keep], output.speed, output.longitudinal_creep_force[keep],
+            output.lateral_creep_force[keep], output.spin_moment[keep],
+            output.longitudinal_creepage[keep], output.lateral_creepage[keep],
+            output.spin_creepage[keep], output.normal_force[keep],
+            wear_coefficient=post.wear.wear_coefficient, hardness=post.wear.hardness))
+    except RecordTooShort as error:
+        skipped["wear"] = str(error)
+    return metrics, skipped
+
+
+def run_scenario(loaded: LoadedScenario) -> RunOutcome:
+    """Simulate a loaded scenario and post-process it (a failed run is an outcome, not raised)."""
+    from bogie_cli.engine.simulate import run_simulation
+
+    config = loaded.config
+    model, tables = build_model(loaded)
+    output = run_simulation(model, config.speed, config.run_duration, config.solver,
+                            start_distance=0.0, on_divergence="return")
+    if output.status != "ok":
+        return RunOutcome(output, {}, "failed", output.reason, {"all": "run diverged"}, tables,
+                          model.topology)
+    metrics, skipped = compute_metrics(output, loaded)
+    return RunOutcome(output, metrics, "ok", "", skipped, tables, model.topology)
+
+
+def _write_output(h5, output: Any, tables: Any, topology: Any) -> None:
+    from bogie_cli.io.hdf5 import write_dataset
+
+    write_dataset(h5, "time", output.time, "s", "Time from the start of the run")
+    write_dataset(h5, "distance", output.distance, "m",
+                  "Track distance of the vehicle reference point")
+    states = h5.require_group("states")
+    for column, (name, units) in enumerate(zip(output.dof_names, output.dof_units, strict=True)):
+        body, _, quantity = name.partition("/")
+        group = states.require_group(body)
+        write_dataset(group, quantity, output.displacement[:, column], units,
+                      f"{quantity.replace('_', ' ')} of {body} relative to the track frame")
+        rate = _RATE_NAMES.get(quantity, quantity + "_rate")
+        write_dataset(group, rate, output.velocity[:, column], f"{units}/s",
+                      f"time derivative of {quantity.replace('_', ' ')} of {body}")
+    accelerations = h5.require_group("accelerations")
+    if output.carbody_acceleration.shape[1] > 0:
+        floor = write_dataset(
+            accelerations, "floor", output.carbody_acceleration, "m/s^2",
+            "Car body floor specific force (points x [longitudinal, lateral, vertical]) in the "
+            "car body frame, static 1 g removed")
+        floor.attrs["point_names"] = [str(p) for p in output.carbody_points]
+        floor.attrs["axes"] = ["longitudinal", "lateral", "vertical"]
+    if output.bogie_lateral_acceleration.shape[1] > 0:
+        write_dataset(accelerations, "bogie_lateral", output.bogie_lateral_acceleration, "m/s^2",
+                      "Lateral specific force at the bogie frame centres")
+    offsets = wheelset_offsets(topology, output.wheelset_names) if topology is not None else None
+    for index, wheelset in enumerate(output.wheelset_names):
+        for side_index, side in enumerate(("left", "right")):
+            group = h5.require_group(f"contact/{wheelset}/{side}")
+            for stored, attribute in _OUTPUT_FIELDS.items():
+                units, description = _DESCRIPTIONS[stored]
+                write_dataset(group, stored, getattr(output, attribute)[:, index, side_index],
+                              units, description)
+        if tables is not None and offsets is not None:
+            sampled = tables.sample(output.distance + offsets[index])
+            group = h5.require_group(f"track/{wheelset}")
+            units = {"curvature": "1/m", "cant_angle": "rad"}
+            for key, values in sampled.items():
+                if key in ("distance",):
+                    continue
+                write_dataset(group, key, values, units.get(key, "m"),
+                              f"track {key.replace('_', ' ')} at the wheelset")
+
+
+def wheelset_offsets(topology: Any, wheelset_names: list[str]) -> np.ndarray:
+    """Longitudinal offsets of the named wheelsets ahead of the vehicle reference [m]."""
+    offsets = {name: body[4] for name, body in zip(topology.body_names, topology.bodies,
+                                                   strict=True)}
+    return np.array([offsets.get(name, 0.0) for name in wheelset_names], dtype=float)
+
+
+def write_result(path: str | Path, loaded: LoadedScenario, outcome: RunOutcome) -> None:
+    """Write one self-describing result file atomically (ARCHITECTURE section 4)."""
+    from bogie_cli.io.hdf5 import (
+        SIMULATION_FILETYPE,
+        atomic_h5,
+        write_header,
+        write_metric,
+        write_text,
+    )
+
+    config = loaded.config
+    with atomic_h5(path) as h5:
+        write_header(h5, SIMULATION_FILETYPE, outcome.status)
+        h5.attrs["message"] = outcome.reason
+        h5.attrs["scenario_name"] = config.name
+        h5.attrs["vehicle_model"] = config.vehicle.model
+        h5.attrs["speed"] = float(config.speed)
+        h5.attrs["speed_units"] = "m/s"
+        h5.attrs["seed"] = int(config.seed)
+        if len(outcome.output.time):
+            h5.attrs["distance_run"] = float(outcome.output.distance[-1]
+                                             - outcome.output.distance[0])
+            h5.attrs["duration_run"] = float(outcome.output.time[-1] - outcome.output.time[0])
+        h5.attrs["static_axle_load"] = float(outcome.output.static_axle_load)
+        h5.attrs["total_mass"] = float(outcome.output.total_mass)
+        write_text(h5, "scenario", loaded.text)
+        _write_output(h5, outcome.output, outcome.track, outcome.topology)
+        for name, metric in outcome.metrics.items():
+            extra = {}
+            if metric.per_point:
+                extra["per_point_names"] = list(metric.per_point)
+                extra["per_point_values"] = np.array(list(metric.per_point.values()), dtype=float)
+            if metric.classification:
+                extra["classification"] = metric.classification
+            write_metric(h5, name, metric.value, metric.units, metric.method,
+                         limit=metric.limit, extra=extra)
+        if outcome.skipped:
+            h5.attrs["skipped_metrics"] = "; ".join(f"{k}: {v}" for k, v in
+                                                    outcome.skipped.items())
+
+
+def simulate_to_file(
+    scenario_path: str | Path,
+    output_path: str | Path,
+    overrides: Mapping[str, Any] | None = None,
+    seed: int | None = None,
+) -> RunOutcome:
+    """Load, run, post-process and write one scenario (``bogie simulate``)."""
+    loaded = load_scenario(scenario_path, dict(overrides or {}), seed)
+    outcome = run_scenario(loaded)
+    write_result(output_path, loaded, outcome)
+    return outcome
+
+
+def evaluate_scenario_metrics(
+    scenario_path: str | Path, overrides: Mapping[str, Any], seed: int | None = None
+) -> dict[str, float]:
+    """Metrics of one design for the studies: ``{"comfort.nmv": ..., ...}`` in SI units.
+
+    Raises
+    ------
+    SimulationDiverged
+        If the run diverged (studies record the design as failed).
+    InputError
+        Bad paths or values in the overrides.
+    """
+    loaded = load_scenario(scenario_path, dict(overrides), seed)
+    outcome = run_scenario(loaded)
+    if outcome.status != "ok":
+        stop = float(outcome.output.time[-1]) if len(outcome.output.time) else math.nan
+        raise SimulationDiverged(outcome.reason, stop)
+    values = outcome.metric_values()
+    bad = [name for name, value in values.items() if not math.isfinite(value)]
+    if bad:
+        raise SimulationDiverged(f"non-finite metrics: {', '.join(bad)}")
+    return values
+
+
+__all__ = [
+    "InputError",
+    "RunOutcome",
+    "build_model",
+    "compute_metrics",
+    "evaluate_scenario_metrics",
+    "run_scenario",
+    "simulate_to_file",
+    "write_result",
+]
