@@ -1,0 +1,602 @@
+"""The compiled engine: one right-hand side for any topology described by plain arrays, and a
+fixed-step RK4 integrator with in-kernel output decimation and divergence checks.
+
+Array layout (built by ``engine.assembly``; documented in :class:`engine.model.AssembledModel`):
+
+* ``bod`` (nb, 6): mass [kg], Ixx, Iyy, Izz [kg m^2], longitudinal offset of the body reference
+  from the vehicle reference [m], height of the body reference above the rail [m].
+* Full body coordinates: 6 per body (x, y, z, roll, pitch, yaw), relative to the track frame at
+  the body's station ``s_b = V t + offset``. ``tmap`` rows (full index, dof, kinematic coefficient,
+  force coefficient) map the independent DOFs to them; the force coefficient is zero where a
+  coordinate is held by the rails (model A wheelset roll, thesis Eq. 1), whose reaction is the
+  contact normal force. ``pmap`` rows (full index, track row, coefficient) add prescribed motion
+  from the track irregularities (rows ``TR_AL..TR_GD``; velocities use ``row + 9``, the distance
+  derivative, times V).
+* Force elements ``eli`` (type, body i, body j or -1 for the track frame, axis 0-5, aux) and
+  ``elf`` (point on i (3), point on j (3), stiffness, damping, clearance, spare). Deflection
+  d = u_i - u_j of the two points along ``axis``, both expressed in the track frame at the
+  element station (body i station + its point's x), with the track curvature and cant-change
+  terms (a point at offset p sees the centre line displaced by ~kappa p^2/2 and the tangent
+  rotated by ~kappa p; computed from the integrated heading, exact in transitions).
+* Contacts ``coi`` (wheelset body, mode, law, flags) and ``cof`` (see ``C_*`` indices).
+
+New element types (MR dampers with a control law, bump stops with other laws, bushings with
+more internal states) are new ``E_*`` codes in :func:`_element_force`; the kernel structure
+does not change. Internal element states live after the DOF velocities in the state vector.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+from numba import njit
+
+from bogie_cli.contact.saturation import johnson_vermeulen_factor
+from bogie_cli.units import GRAVITY
+from bogie_cli.vehicle.codes import (  # noqa: F401  (re-exported for callers)
+    C_B,
+    C_BRAIL,
+    C_CH,
+    C_CLEAR,
+    C_DELTA0,
+    C_F11,
+    C_F22,
+    C_F23,
+    C_F33,
+    C_KFL,
+    C_LAM,
+    C_MU,
+    C_PX,
+    C_QS,
+    C_R0,
+    C_SHARE,
+    CM_ELASTIC,
+    CM_RIGID,
+    CM_TABLE,
+    E_ROTATIONAL,
+    E_SERIAL,
+    E_TABLE,
+    E_TRANSLATIONAL,
+    FLAG_GRAVITY,
+    FLAG_SPIN,
+    LAW_LINEAR,
+    LAW_SHE,
+    LAW_VJ,
+    N_CONTACT_OUT,
+    N_CONTACT_PARAMS,
+    N_TRACK_ROWS,
+    O_FX,
+    O_FY,
+    O_MZ,
+    O_N,
+    O_Q,
+    O_SPIN,
+    O_XIX,
+    O_XIY,
+    O_Y,
+    O_YREL,
+    ST_LATERAL,
+    ST_NAN,
+    ST_OK,
+    TR_AL,
+    TR_CANT,
+    TR_CL,
+    TR_DCANT,
+    TR_DDCANT,
+    TR_DERIV_SHIFT,
+    TR_DKAPPA,
+    TR_GD,
+    TR_HEADING,
+    TR_KAPPA,
+    TR_LATERAL,
+    TR_VL,
+)
+
+
+@njit(cache=True)
+def _locate(start, step, n, s):
+    u = (s - start) / step
+    if u <= 0.0:
+        return 0, 0.0
+    if u >= n - 1:
+        return n - 2, 1.0
+    i = int(u)
+    return i, u - i
+
+
+@njit(cache=True)
+def _val(trk, row, i, w):
+    return trk[row, i] * (1.0 - w) + trk[row, i + 1] * w
+
+
+@njit(cache=True)
+def _stations(t, speed, stoff, trk, start, step, stv):
+    """Interpolate all track rows at every station s = V t + offset (stv[k, row])."""
+    n = trk.shape[1]
+    for k in range(stoff.shape[0]):
+        i, w = _locate(start, step, n, speed * t + stoff[k])
+        for row in range(trk.shape[0]):
+            stv[k, row] = trk[row, i] * (1.0 - w) + trk[row, i + 1] * w
+
+
+@njit(cache=True)
+def _point_motion(full, fullv, b, px, py, pz, bod, stb, stp, stv, speed, out):
+    """Displacement (out[0:6]) and velocity (out[6:12]) of a body point, in the track frame at
+    the point's station ``stp`` (the body's station is ``stb``)."""
+    if b < 0:
+        for k in range(12):
+            out[k] = 0.0
+        return
+    o = 6 * b
+    th_b = stv[stb, TR_HEADING]
+    dpsi = stv[stp, TR_HEADING] - th_b
+    dy = stv[stp, TR_LATERAL] - stv[stb, TR_LATERAL] - th_b * px
+    dphi = stv[stp, TR_CANT] - stv[stb, TR_CANT]
+    k_b = stv[stb, TR_KAPPA]
+    rdpsi = speed * (stv[stp, TR_KAPPA] - k_b)
+    rdy = speed * (dpsi - k_b * px)
+    rdphi = speed * (stv[stp, TR_DCANT] - stv[stb, TR_DCANT])
+    h = bod[b, 5] + pz
+    x, y, z = full[o], full[o + 1], full[o + 2]
+    ph, th, ps = full[o + 3], full[o + 4], full[o + 5]
+    out[0] = x + th * pz - ps * py + dpsi * py
+    out[1] = y + ps * px - ph * pz - dy + dphi * h
+    out[2] = z + ph * py - th * px - dphi * py
+    out[3] = ph - dphi
+    out[4] = th
+    out[5] = ps - dpsi
+    x, y, z = fullv[o], fullv[o + 1], fullv[o + 2]
+    ph, th, ps = fullv[o + 3], fullv[o + 4], fullv[o + 5]
+    out[6] = x + th * pz - ps * py + rdpsi * py
+    out[7] = y + ps * px - ph * pz - rdy + rdphi * h
+    out[8] = z + ph * py - th * px - rdphi * py
+    out[9] = ph - rdphi
+    out[10] = th
+    out[11] = ps - rdpsi
+
+
+@njit(cache=True)
+def _axis_motion(full, fullv, b, px, py, pz, bod, stb, stp, stv, speed, axis):
+    """Displacement and velocity of a body point along one axis (0-5), as in _point_motion."""
+    if b < 0:
+        return 0.0, 0.0
+    o = 6 * b
+    if axis == 0:
+        dpsi = stv[stp, TR_HEADING] - stv[stb, TR_HEADING]
+        rdpsi = speed * (stv[stp, TR_KAPPA] - stv[stb, TR_KAPPA])
+        return (full[o] + full[o + 4] * pz - full[o + 5] * py + dpsi * py,
+                fullv[o] + fullv[o + 4] * pz - fullv[o + 5] * py + rdpsi * py)
+    if axis == 1:
+        th_b = stv[stb, TR_HEADING]
+        dpsi = stv[stp, TR_HEADING] - th_b
+        dy = stv[stp, TR_LATERAL] - stv[stb, TR_LATERAL] - th_b * px
+        dphi = stv[stp, TR_CANT] - stv[stb, TR_CANT]
+        rdy = speed * (dpsi - stv[stb, TR_KAPPA] * px)
+        rdphi = speed * (stv[stp, TR_DCANT] - stv[stb, TR_DCANT])
+        h = bod[b, 5] + pz
+        return (full[o + 1] + full[o + 5] * px - full[o + 3] * pz - dy + dphi * h,
+                fullv[o + 1] + fullv[o + 5] * px - fullv[o + 3] * pz - rdy + rdphi * h)
+    if axis == 2:
+        dphi = stv[stp, TR_CANT] - stv[stb, TR_CANT]
+        rdphi = speed * (stv[stp, TR_DCANT] - stv[stb, TR_DCANT])
+        return (full[o + 2] + full[o + 3] * py - full[o + 4] * px - dphi * py,
+                fullv[o + 2] + fullv[o + 3] * py - fullv[o + 4] * px - rdphi * py)
+    if axis == 3:
+        return (full[o + 3] - (stv[stp, TR_CANT] - stv[stb, TR_CANT]),
+                fullv[o + 3] - speed * (stv[stp, TR_DCANT] - stv[stb, TR_DCANT]))
+    if axis == 4:
+        return full[o + 4], fullv[o + 4]
+    return (full[o + 5] - (stv[stp, TR_HEADING] - stv[stb, TR_HEADING]),
+            fullv[o + 5] - speed * (stv[stp, TR_KAPPA] - stv[stb, TR_KAPPA]))
+
+
+@njit(cache=True)
+def _apply(force, b, axis, px, py, pz, f):
+    """Add a force f along ``axis`` (0-2) or a moment about axis-3 (3-5) at a body point."""
+    if b < 0:
+        return
+    o = 6 * b
+    if axis == 0:
+        force[o] += f
+        force[o + 4] += f * pz
+        force[o + 5] -= f * py
+    elif axis == 1:
+        force[o + 1] += f
+        force[o + 5] += f * px
+        force[o + 3] -= f * pz
+    elif axis == 2:
+        force[o + 2] += f
+        force[o + 3] += f * py
+        force[o + 4] -= f * px
+    else:
+        force[o + axis] += f
+
+
+@njit(cache=True)
+def _table_force(ftab, ftab_n, idx, d):
+    """Symmetric piecewise-linear table: force for |d|, sign of d; extrapolates the last slope."""
+    a = abs(d)
+    n = ftab_n[idx]
+    if a <= ftab[idx, 0, 0]:
+        return 0.0
+    j = 0
+    while j < n - 2 and a > ftab[idx, j + 1, 0]:
+        j += 1
+    x0, f0 = ftab[idx, j, 0], ftab[idx, j, 1]
+    x1, f1 = ftab[idx, j + 1, 0], ftab[idx, j + 1, 1]
+    f = f0 + (f1 - f0) * (a - x0) / (x1 - x0)
+    return f if d > 0 else -f
+
+
+@njit(cache=True)
+def rhs(t, x, speed, bod, tmap, pmap, minv, eli, elf, ftab, ftab_n, coi, cof, stoff, bst,
+        trk, start, step, ndof, dx, cout, record, work):
+    """Right-hand side dx/dt of the assembled model; fills ``cout`` when ``record`` is True.
+
+    Returns the largest |lateral displacement of a wheel relative to its rail| [m].
+    """
+    nb = bod.shape[0]
+    nst = stoff.shape[0]
+    full = work[0:6 * nb]
+    fullv = work[6 * nb:12 * nb]
+    force = work[12 * nb:18 * nb]
+    o1 = 18 * nb
+    mc = work[o1 + 24:o1 + 36]
+    gen = work[o1 + 36:o1 + 36 + ndof]
+    o2 = o1 + 36 + ndof
+    stv = work[o2:o2 + nst * N_TRACK_ROWS].reshape((nst, N_TRACK_ROWS))
+    for k in range(6 * nb):
+        full[k] = 0.0
+        fullv[k] = 0.0
+        force[k] = 0.0
+    _stations(t, speed, stoff, trk, start, step, stv)
+    for r in range(tmap.shape[0]):
+        fi = int(tmap[r, 0])
+        j = int(tmap[r, 1])
+        full[fi] += tmap[r, 2] * x[j]
+        fullv[fi] += tmap[r, 2] * x[ndof + j]
+    for r in range(pmap.shape[0]):
+        fi = int(pmap[r, 0])
+        row = int(pmap[r, 1])
+        k = bst[fi // 6]
+        full[fi] += pmap[r, 2] * stv[k, row]
+        fullv[fi] += pmap[r, 2] * speed * stv[k, row + TR_DERIV_SHIFT]
+    v2 = speed * speed
+    for b in range(nb):
+        k = bst[b]
+        kap = stv[k, TR_KAPPA]
+        cant = stv[k, TR_CANT]
+        m = bod[b, 0]
+        o = 6 * b
+        force[o + 1] += m * (-v2 * kap * math.cos(cant) - GRAVITY * math.sin(cant))
+        force[o + 2] += m * (v2 * kap * math.sin(cant) - GRAVITY * (math.cos(cant) - 1.0))
+        force[o + 3] -= bod[b, 1] * v2 * stv[k, TR_DDCANT]
+        force[o + 5] -= bod[b, 3] * v2 * stv[k, TR_DKAPPA]
+    nint = x.shape[0] - 2 * ndof
+    for k in range(nint):
+        dx[2 * ndof + k] = 0.0
+    for e in range(eli.shape[0]):
+        typ = eli[e, 0]
+        bi = eli[e, 1]
+        bj = eli[e, 2]
+        ax = eli[e, 3]
+        ui, vi = _axis_motion(full, fullv, bi, elf[e, 0], elf[e, 1], elf[e, 2], bod, bst[bi],
+                              eli[e, 5], stv, speed, ax)
+        uj, vj = _axis_motion(full, fullv, bj, elf[e, 3], elf[e, 4], elf[e, 5], bod,
+                              bst[bj] if bj >= 0 else 0, eli[e, 6], stv, speed, ax)
+        d = ui - uj
+        dd = vi - vj
+        f = 0.0
+        if typ == E_TRANSLATIONAL or typ == E_ROTATIONAL:
+            f = elf[e, 6] * d + elf[e, 7] * dd
+        elif typ == E_TABLE:
+            f = _table_force(ftab, ftab_n, eli[e, 4], d) + elf[e, 7] * dd
+        elif typ == E_SERIAL:
+            k = 2 * ndof + eli[e, 4]
+            f = elf[e, 6] * (d - x[k])
+            dx[k] = f / elf[e, 7]
+        _apply(force, bi, ax, elf[e, 0], elf[e, 1], elf[e, 2], -f)
+        _apply(force, bj, ax, elf[e, 3], elf[e, 4], elf[e, 5], f)
+    ymax = 0.0
+    for c in range(coi.shape[0]):
+        b = coi[c, 0]
+        mode = coi[c, 1]
+        law = coi[c, 2]
+        flags = coi[c, 3]
+        p = cof[c]
+        r0, lam, bb = p[C_R0], p[C_LAM], p[C_B]
+        px = p[C_PX]
+        kc = coi[c, 4]
+        _point_motion(full, fullv, b, px, 0.0, 0.0, bod, bst[b], kc, stv, speed, mc)
+        kap = stv[kc, TR_KAPPA]
+        al = stv[kc, TR_AL]
+        vl = stv[kc, TR_VL]
+        cl = stv[kc, TR_CL]
+        gd = stv[kc, TR_GD]
+        yl = mc[1] - al - 0.5 * gd
+        yr = mc[1] - al + 0.5 * gd
+        ymax = max(ymax, abs(yl), abs(yr))
+        phrel = mc[3] - cl / (2.0 * p[C_BRAIL])
+        grav = (flags & FLAG_GRAVITY) != 0
+        spin_on = (flags & FLAG_SPIN) != 0
+        cone = math.atan(lam)
+        dl = cone + (phrel if grav else 0.0)
+        dr = cone - (phrel if grav else 0.0)
+        rl = r0 + lam * yl
+        rr = r0 - lam * yr
+        # Creepages (linearised, thesis Eq. 15 for a conical wheelset on the moving track frame).
+        vx, vy, vth, vps = mc[6], mc[7], mc[10], mc[11]
+        xil = -kap * bb + vx / speed - bb * vps / speed - lam * yl / r0 - rl * vth / speed
+        xir = kap * bb + vx / speed + bb * vps / speed + lam * yr / r0 - rr * vth / speed
+        lat_rate = vy
+        if mode == CM_ELASTIC:
+            lat_rate += r0 * mc[9]
+        xiy = lat_rate / speed - mc[5]
+        spl = 0.0
+        spr = 0.0
+        if spin_on:
+            spl = (vps + speed * kap) / speed - math.sin(dl) / r0
+            spr = (vps + speed * kap) / speed + math.sin(dr) / r0
+        # Flange contact: stiff lateral spring beyond the clearance (+ gauge widening).
+        ffl = 0.0
+        ffr = 0.0
+        if yl > p[C_CLEAR]:
+            ffl = -p[C_KFL] * (yl - p[C_CLEAR])
+        if yr < -p[C_CLEAR]:
+            ffr = -p[C_KFL] * (yr + p[C_CLEAR])
+        # Normal forces.
+        if mode == CM_ELASTIC:
+            pl = p[C_DELTA0] - (mc[2] + bb * mc[3]) + lam * yl + vl + 0.5 * cl
+            pr = p[C_DELTA0] - (mc[2] - bb * mc[3]) - lam * yr + vl - 0.5 * cl
+            nl = p[C_CH] * max(pl, 0.0) ** 1.5
+            nr = p[C_CH] * max(pr, 0.0) ** 1.5
+            npass = 1
+        else:
+            share = p[C_SHARE]
+            fz = force[6 * b + 2] * share
+            mx = force[6 * b + 3] * share
+            ql0 = p[C_QS] - 0.5 * fz - 0.5 * mx / bb
+            qr0 = p[C_QS] - 0.5 * fz + 0.5 * mx / bb
+            nl = ql0 / math.cos(dl)
+            nr = qr0 / math.cos(dr)
+            npass = 2
+        fxl = fyl = mzl = fxr = fyr = mzr = 0.0
+        yyl = yyr = 0.0
+        for _ in range(npass):
+            fxl = -p[C_F11] * xil
+            fxr = -p[C_F11] * xir
+            if law == LAW_VJ:
+                fyl = -p[C_F22] * xiy
+                fyr = -p[C_F22] * xiy
+                mzl = 0.0
+                mzr = 0.0
+            else:
+                fyl = -p[C_F22] * xiy - p[C_F23] * spl
+                fyr = -p[C_F22] * xiy - p[C_F23] * spr
+                mzl = p[C_F23] * xiy - p[C_F33] * spl
+                mzr = p[C_F23] * xiy - p[C_F33] * spr
+            if law != LAW_LINEAR:
+                el = johnson_vermeulen_factor(math.sqrt(fxl * fxl + fyl * fyl), nl, p[C_MU])
+                er = johnson_vermeulen_factor(math.sqrt(fxr * fxr + fyr * fyr), nr, p[C_MU])
+                fxl *= el
+                fyl *= el
+                mzl *= el
+                fxr *= er
+                fyr *= er
+                mzr *= er
+            yyl = fyl + ffl
+            yyr = fyr + ffr
+            if grav:
+                yyl -= nl * math.sin(dl)
+                yyr += nr * math.sin(dr)
+            if mode != CM_ELASTIC:
+                # Roll balance of the wheelset with the lateral forces at rail level.
+                mlat = r0 * (yyl + yyr) * 0.5 / bb
+                nl = (ql0 - mlat) / math.cos(dl)
+                nr = (qr0 + mlat) / math.cos(dr)
+        ql = nl * math.cos(dl)
+        qr = nr * math.cos(dr)
+        _apply(force, b, 0, px, bb, -rl, fxl)
+        _apply(force, b, 1, px, bb, -rl, yyl)
+        _apply(force, b, 2, px, bb, -rl, ql - p[C_QS])
+        _apply(force, b, 0, px, -bb, -rr, fxr)
+        _apply(force, b, 1, px, -bb, -rr, yyr)
+        _apply(force, b, 2, px, -bb, -rr, qr - p[C_QS])
+        force[6 * b + 5] += mzl + mzr
+        if record:
+            cout[c, 0, O_Y] = yyl
+            cout[c, 1, O_Y] = yyr
+            cout[c, 0, O_Q] = ql
+            cout[c, 1, O_Q] = qr
+            cout[c, 0, O_FX] = fxl
+            cout[c, 1, O_FX] = fxr
+            cout[c, 0, O_FY] = fyl
+            cout[c, 1, O_FY] = fyr
+            cout[c, 0, O_MZ] = mzl
+            cout[c, 1, O_MZ] = mzr
+            cout[c, 0, O_XIX] = xil
+            cout[c, 1, O_XIX] = xir
+            cout[c, 0, O_XIY] = xiy
+            cout[c, 1, O_XIY] = xiy
+            cout[c, 0, O_SPIN] = spl
+            cout[c, 1, O_SPIN] = spr
+            cout[c, 0, O_N] = nl
+            cout[c, 1, O_N] = nr
+            cout[c, 0, O_YREL] = yl
+            cout[c, 1, O_YREL] = yr
+    for j in range(ndof):
+        gen[j] = 0.0
+    for r in range(tmap.shape[0]):
+        gen[int(tmap[r, 1])] += tmap[r, 3] * force[int(tmap[r, 0])]
+    for j in range(ndof):
+        dx[j] = x[ndof + j]
+        a = 0.0
+        for k in range(ndof):
+            a += minv[j, k] * gen[k]
+        dx[ndof + j] = a
+    return ymax
+
+
+@njit(cache=True)
+def _accelerometers(t, x, dx, speed, bod, tmap, acc, trk, start, step, ndof, out):
+    """Specific force at body points in the body frame, minus the static 1 g vertical [m/s^2]."""
+    nb = bod.shape[0]
+    n = trk.shape[1]
+    fa = np.zeros(6 * nb)
+    fu = np.zeros(6 * nb)
+    for r in range(tmap.shape[0]):
+        fi = int(tmap[r, 0])
+        fa[fi] += tmap[r, 2] * dx[ndof + int(tmap[r, 1])]
+        fu[fi] += tmap[r, 2] * x[int(tmap[r, 1])]
+    v2 = speed * speed
+    for a in range(acc.shape[0]):
+        b = int(acc[a, 0])
+        px, py, pz = acc[a, 1], acc[a, 2], acc[a, 3]
+        o = 6 * b
+        i, w = _locate(start, step, n, speed * t + bod[b, 4])
+        kap = _val(trk, TR_KAPPA, i, w)
+        cant = _val(trk, TR_CANT, i, w)
+        ay_p = -v2 * kap * math.cos(cant) - GRAVITY * math.sin(cant)
+        az_p = v2 * kap * math.sin(cant) - GRAVITY * (math.cos(cant) - 1.0)
+        ax = fa[o] + fa[o + 4] * pz - fa[o + 5] * py
+        ay = fa[o + 1] + fa[o + 5] * px - fa[o + 3] * pz - ay_p
+        az = fa[o + 2] + fa[o + 3] * py - fa[o + 4] * px - az_p
+        out[a, 0] = ax - GRAVITY * fu[o + 4]
+        out[a, 1] = ay + GRAVITY * fu[o + 3]
+        out[a, 2] = az
+
+
+@njit(cache=True)
+def work_size(nb, ndof, nst):
+    """Length of the kernel's scratch array."""
+    return 18 * nb + 36 + ndof + nst * N_TRACK_ROWS
+
+
+@njit(cache=True)
+def integrate(x0, t0, h, nsteps, decim, speed, bod, tmap, pmap, minv, eli, elf, ftab,
+              ftab_n, coi, cof, stoff, bst, acc, trk, start, step, ndof, ylimit):
+    """Fixed-step RK4 from t0 with step h; store every ``decim``-th step.
+
+    Returns (time, states, contact outputs, accelerometers, status, stop time, n stored).
+    """
+    ns = x0.shape[0]
+    nout = nsteps // decim + 1
+    nc = coi.shape[0]
+    times = np.zeros(nout)
+    states = np.zeros((nout, ns))
+    couts = np.zeros((nout, nc, 2, N_CONTACT_OUT))
+    accs = np.zeros((nout, acc.shape[0], 3))
+    x = x0.copy()
+    k1 = np.empty(ns)
+    k2 = np.empty(ns)
+    k3 = np.empty(ns)
+    k4 = np.empty(ns)
+    xt = np.empty(ns)
+    cdum = np.zeros((nc, 2, N_CONTACT_OUT))
+    cwork = np.zeros((nc, 2, N_CONTACT_OUT))
+    work = np.zeros(work_size(bod.shape[0], ndof, stoff.shape[0]))
+    status = ST_OK
+    t = t0
+    stored = 0
+    rhs(t, x, speed, bod, tmap, pmap, minv, eli, elf, ftab, ftab_n, coi, cof, stoff, bst, trk,
+        start, step, ndof, k1, cwork, True, work)
+    _accelerometers(t, x, k1, speed, bod, tmap, acc, trk, start, step, ndof, accs[0])
+    times[0] = t
+    states[0] = x
+    couts[0] = cwork
+    stored = 1
+    for it in range(1, nsteps + 1):
+        rhs(t, x, speed, bod, tmap, pmap, minv, eli, elf, ftab, ftab_n, coi, cof, stoff,
+            bst, trk, start, step, ndof, k1, cdum, False, work)
+        for k in range(ns):
+            xt[k] = x[k] + 0.5 * h * k1[k]
+        rhs(t + 0.5 * h, xt, speed, bod, tmap, pmap, minv, eli, elf, ftab, ftab_n, coi, cof,
+            stoff, bst, trk, start, step, ndof, k2, cdum, False, work)
+        for k in range(ns):
+            xt[k] = x[k] + 0.5 * h * k2[k]
+        rhs(t + 0.5 * h, xt, speed, bod, tmap, pmap, minv, eli, elf, ftab, ftab_n, coi, cof,
+            stoff, bst, trk, start, step, ndof, k3, cdum, False, work)
+        for k in range(ns):
+            xt[k] = x[k] + h * k3[k]
+        rhs(t + h, xt, speed, bod, tmap, pmap, minv, eli, elf, ftab, ftab_n, coi, cof,
+            stoff, bst, trk, start, step, ndof, k4, cdum, False, work)
+        bad = False
+        for k in range(ns):
+            x[k] += h / 6.0 * (k1[k] + 2.0 * k2[k] + 2.0 * k3[k] + k4[k])
+            if not math.isfinite(x[k]):
+                bad = True
+        t = t0 + it * h
+        if bad:
+            status = ST_NAN
+            break
+        if it % decim == 0:
+            ymax = rhs(t, x, speed, bod, tmap, pmap, minv, eli, elf, ftab, ftab_n, coi, cof,
+                       stoff, bst, trk, start, step, ndof, k1, cwork, True, work)
+            _accelerometers(t, x, k1, speed, bod, tmap, acc, trk, start, step, ndof,
+                            accs[stored])
+            times[stored] = t
+            states[stored] = x
+            couts[stored] = cwork
+            stored += 1
+            if ymax > ylimit:
+                status = ST_LATERAL
+                break
+    return times, states, couts, accs, status, t, stored
+
+
+@njit(cache=True)
+def jacobian(t, x, speed, bod, tmap, pmap, minv, eli, elf, ftab, ftab_n, coi, cof, stoff,
+             bst, trk, start, step, ndof, eps):
+    """Central-difference Jacobian of the right-hand side at state x [1/s and 1/s^2]."""
+    ns = x.shape[0]
+    jac = np.zeros((ns, ns))
+    fp = np.empty(ns)
+    fm = np.empty(ns)
+    cdum = np.zeros((coi.shape[0], 2, N_CONTACT_OUT))
+    xp = x.copy()
+    work = np.zeros(work_size(bod.shape[0], ndof, stoff.shape[0]))
+    for k in range(ns):
+        xp[k] = x[k] + eps
+        rhs(t, xp, speed, bod, tmap, pmap, minv, eli, elf, ftab, ftab_n, coi, cof, stoff,
+            bst, trk, start, step, ndof, fp, cdum, False, work)
+        xp[k] = x[k] - eps
+        rhs(t, xp, speed, bod, tmap, pmap, minv, eli, elf, ftab, ftab_n, coi, cof, stoff,
+            bst, trk, start, step, ndof, fm, cdum, False, work)
+        xp[k] = x[k]
+        for r in range(ns):
+            jac[r, k] = (fp[r] - fm[r]) / (2.0 * eps)
+    return jac
+
+
+@njit(cache=True)
+def integrate_batch(x0, t0, h, nsteps, decim, speed, bod, tmap, pmap, minv, eli, elf, ftab,
+                    ftab_n, coi, cof, stoff, bst, acc, trk, start, step, ndof, ylimit):
+    """Run a batch of designs of one topology; per-design arrays carry a leading axis.
+
+    ``bod``, ``minv``, ``elf``, ``cof`` are stacked (n_designs, ...); all else is shared.
+    Returns stacked outputs of :func:`integrate` and per-design status, stop time, n stored.
+    """
+    nd = bod.shape[0]
+    ns = x0.shape[0]
+    nout = nsteps // decim + 1
+    nc = coi.shape[0]
+    times = np.zeros((nd, nout))
+    states = np.zeros((nd, nout, ns))
+    couts = np.zeros((nd, nout, nc, 2, N_CONTACT_OUT))
+    accs = np.zeros((nd, nout, acc.shape[0], 3))
+    status = np.zeros(nd, dtype=np.int64)
+    tstop = np.zeros(nd)
+    stored = np.zeros(nd, dtype=np.int64)
+    for d in range(nd):
+        ti, st, co, ac, s_, t_, n_ = integrate(
+            x0, t0, h, nsteps, decim, speed, bod[d], tmap, pmap, minv[d], eli, elf[d], ftab,
+            ftab_n, coi, cof[d], stoff, bst, acc, trk, start, step, ndof, ylimit)
+        times[d] = ti
+        states[d] = st
+        couts[d] = co
+        accs[d] = ac
+        status[d] = s_
+        tstop[d] = t_
+        stored[d] = n_
+    return times, states, couts, accs, status, tstop, stored

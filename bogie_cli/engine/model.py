@@ -1,0 +1,208 @@
+"""AssembledModel (plain arrays for the kernel) and SimulationOutput (what the engine returns)."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field, replace
+
+import numpy as np
+
+from bogie_cli.vehicle.codes import (
+    N_TRACK_ROWS,
+    TR_AL,
+    TR_CANT,
+    TR_CL,
+    TR_DCANT,
+    TR_DDCANT,
+    TR_DERIV_SHIFT,
+    TR_DKAPPA,
+    TR_GD,
+    TR_HEADING,
+    TR_KAPPA,
+    TR_LATERAL,
+    TR_VL,
+)
+from bogie_cli.vehicle.topology import Topology
+
+
+def track_arrays(start: float, step: float, curvature, cant_angle, lateral_alignment,
+                 vertical_level, cross_level, gauge_deviation) -> np.ndarray:
+    """Kernel track table (15 rows) from sampled track data.
+
+    Rows: curvature [1/m], cant angle [rad], lateral alignment, vertical level, cross level,
+    gauge deviation [m], heading of the design centre line [rad], its integral [m], d kappa/ds
+    [1/m^2], d cant/ds [rad/m], d2 cant/ds2 [rad/m^2], then d/ds of the four irregularities [1].
+    Derivatives are finite differences of the table (``numpy.gradient``).
+    """
+    kap = np.asarray(curvature, dtype=float)
+    n = kap.size
+    if n < 2:
+        raise ValueError("a track table needs at least two samples")
+    trk = np.zeros((N_TRACK_ROWS, n))
+    trk[TR_KAPPA] = kap
+    trk[TR_CANT] = cant_angle
+    trk[TR_AL] = lateral_alignment
+    trk[TR_VL] = vertical_level
+    trk[TR_CL] = cross_level
+    trk[TR_GD] = gauge_deviation
+    heading = np.concatenate([[0.0], np.cumsum(0.5 * (kap[1:] + kap[:-1]) * step)])
+    trk[TR_HEADING] = heading
+    trk[TR_LATERAL] = np.concatenate(
+        [[0.0], np.cumsum(0.5 * (heading[1:] + heading[:-1]) * step)])
+    trk[TR_DKAPPA] = np.gradient(kap, step)
+    trk[TR_DCANT] = np.gradient(trk[TR_CANT], step)
+    trk[TR_DDCANT] = np.gradient(trk[TR_DCANT], step)
+    for row in (TR_AL, TR_VL, TR_CL, TR_GD):
+        trk[row + TR_DERIV_SHIFT] = np.gradient(trk[row], step)
+    return trk
+
+
+def tangent_track(length: float = 1000.0, step: float = 0.25, start: float = -50.0):
+    """Perfect tangent track as kernel arrays ``(trk, start, step)`` (no irregularities)."""
+    n = int(round(length / step)) + 1
+    z = np.zeros(n)
+    return track_arrays(start, step, z, z, z, z, z, z), start, step
+
+
+@dataclass
+class AssembledModel:
+    """A vehicle on a track as the compiled kernel's arrays.
+
+    Attributes
+    ----------
+    topology : Topology
+        Names and the builder lists (bodies, DOFs, elements, contacts, accelerometers).
+    arrays : dict of ndarray
+        ``bod, tmap, pmap, minv, eli, elf, ftab, ftab_n, coi, cof, acc`` (see
+        ``engine.kernels``).
+    trk : ndarray, shape (15, n)
+        Track table (see :func:`track_arrays`).
+    track_start : float
+        Track distance of the first sample [m].
+    track_step : float
+        Track grid step [m].
+    """
+
+    topology: Topology
+    arrays: dict
+    trk: np.ndarray
+    track_start: float
+    track_step: float
+    extra: dict = field(default_factory=dict)
+
+    @property
+    def ndof(self) -> int:
+        """Number of independent DOFs."""
+        return len(self.topology.dof_names)
+
+    @property
+    def nstate(self) -> int:
+        """State size: displacements, velocities, internal element states."""
+        return 2 * self.ndof + self.topology.n_internal
+
+    @property
+    def track_end(self) -> float:
+        """Track distance of the last sample [m]."""
+        return self.track_start + self.track_step * (self.trk.shape[1] - 1)
+
+    @property
+    def body_offsets(self) -> np.ndarray:
+        """Longitudinal offsets of the bodies from the vehicle reference [m]."""
+        return self.arrays["bod"][:, 4]
+
+    def with_track(self, trk: np.ndarray, start: float, step: float) -> AssembledModel:
+        """The same vehicle on another track table."""
+        return replace(self, trk=trk, track_start=start, track_step=step)
+
+    def with_arrays(self, **arrays: np.ndarray) -> AssembledModel:
+        """The same topology with some arrays replaced (e.g. ``coi`` for linear creep)."""
+        new = dict(self.arrays)
+        new.update(arrays)
+        return replace(self, arrays=new)
+
+
+@dataclass
+class SimulationOutput:
+    """Time histories of one run, at the output rate (what post-processors and the HDF5 writer
+    consume).
+
+    Attributes
+    ----------
+    time : ndarray (n,)
+        Time from the start of the run [s].
+    distance : ndarray (n,)
+        Track distance of the vehicle reference point [m].
+    displacement, velocity : ndarray (n, ndof)
+        Independent DOFs relative to the track frame [m or rad], [m/s or rad/s]; columns named
+        by ``dof_names`` (``carbody/lateral_displacement``, ``bogie_0/yaw_angle``,
+        ``wheelset_2/lateral_displacement``) with units ``dof_units``.
+    carbody_acceleration : ndarray (n, 3, 3)
+        Car body floor specific force at the points ``carbody_points`` (front = above bogie 0,
+        centre, rear), directions (longitudinal, lateral, vertical) in the car body frame,
+        including the quasi-static curving acceleration and the gravity component from car
+        body roll (what a passenger feels), minus the static 1 g vertical [m/s^2]. Shape
+        (n, 0, 3) for models without a car body.
+    bogie_lateral_acceleration : ndarray (n, n_bogies)
+        Lateral specific force at the bogie frame centres [m/s^2].
+    lateral_force : ndarray (n, n_wheelsets, 2)
+        Y, lateral force of the rail on the wheel in track y: creep + normal-force lateral
+        component + flange [N]; side 0 = left, 1 = right.
+    vertical_force : ndarray (n, n_wheelsets, 2)
+        Q, vertical wheel force, static + dynamic, > 0 in compression [N].
+    longitudinal_creep_force, lateral_creep_force : ndarray (n, n_wheelsets, 2)
+        Creep forces Fx, Fy in the contact plane [N].
+    spin_moment : ndarray (n, n_wheelsets, 2)
+        Spin creep moment Mz [N m].
+    longitudinal_creepage, lateral_creepage : ndarray (n, n_wheelsets, 2)
+        Creepages [1].
+    spin_creepage : ndarray (n, n_wheelsets, 2)
+        Spin creepage [1/m].
+    normal_force : ndarray (n, n_wheelsets, 2)
+        Normal contact force [N].
+    wheel_rail_lateral_displacement : ndarray (n, n_wheelsets, 2)
+        Lateral displacement of each wheel relative to its rail (alignment and gauge) [m].
+    static_axle_load : float
+        Static vertical axle load [N].
+    total_mass : float
+        Vehicle mass [kg].
+    speed : float
+        Vehicle speed [m/s].
+    status : str
+        ``"ok"`` or ``"failed"``.
+    reason : str
+        Why a failed run was stopped (empty when ok).
+    """
+
+    time: np.ndarray
+    distance: np.ndarray
+    displacement: np.ndarray
+    velocity: np.ndarray
+    dof_names: list
+    dof_units: list
+    carbody_acceleration: np.ndarray
+    carbody_points: list
+    bogie_lateral_acceleration: np.ndarray
+    lateral_force: np.ndarray
+    vertical_force: np.ndarray
+    longitudinal_creep_force: np.ndarray
+    lateral_creep_force: np.ndarray
+    spin_moment: np.ndarray
+    longitudinal_creepage: np.ndarray
+    lateral_creepage: np.ndarray
+    spin_creepage: np.ndarray
+    normal_force: np.ndarray
+    wheel_rail_lateral_displacement: np.ndarray
+    wheelset_names: list
+    static_axle_load: float
+    total_mass: float
+    speed: float
+    status: str = "ok"
+    reason: str = ""
+    internal_states: np.ndarray | None = None
+
+    def dof(self, name: str) -> np.ndarray:
+        """Displacement history of a named DOF, e.g. ``"wheelset_0/lateral_displacement"``."""
+        return self.displacement[:, self.dof_names.index(name)]
+
+    def dof_velocity(self, name: str) -> np.ndarray:
+        """Velocity history of a named DOF [m/s or rad/s]."""
+        return self.velocity[:, self.dof_names.index(name)]

@@ -1,0 +1,273 @@
+"""Engine API: run one simulation, a batch of designs, or find a static equilibrium.
+
+Divergence policy: :func:`run_simulation` raises :class:`bogie_cli.errors.SimulationDiverged`
+by default (``on_divergence="raise"``); with ``on_divergence="return"`` it returns the output up
+to the stop with ``status = "failed"`` and ``reason`` set, which studies record as a failed
+design. :func:`run_batch` always returns statuses.
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+import numpy as np
+
+from bogie_cli.engine import kernels
+from bogie_cli.engine.model import AssembledModel, SimulationOutput
+from bogie_cli.errors import InputError, SimulationDiverged
+from bogie_cli.vehicle.codes import (
+    N_CONTACT_OUT,
+    O_FX,
+    O_FY,
+    O_MZ,
+    O_N,
+    O_Q,
+    O_SPIN,
+    O_XIX,
+    O_XIY,
+    O_Y,
+    O_YREL,
+    ST_LATERAL,
+    ST_NAN,
+)
+
+
+def _solver_values(solver: Any) -> tuple[float, float, float]:
+    if solver is None:
+        return 5.0e-4, 200.0, 0.05
+    return float(solver.time_step), float(solver.output_rate), float(
+        solver.max_lateral_displacement)
+
+
+def _decimation(h: float, rate: float) -> int:
+    ratio = 1.0 / (rate * h)
+    decim = int(round(ratio))
+    if decim < 1 or abs(ratio - decim) > 1e-6 * ratio:
+        raise InputError(
+            f"output_rate {rate} Hz must divide the integration rate 1/time_step = {1 / h:g} Hz "
+            "into a whole number of steps", field="solver.output_rate")
+    return decim
+
+
+def default_start_distance(model: AssembledModel) -> float:
+    """Vehicle reference start so that the rearmost body is on the first track sample [m]."""
+    return model.track_start - float(np.min(model.body_offsets))
+
+
+def _check(model: AssembledModel, speed: float, duration: float, s0: float) -> None:
+    if not speed > 0:
+        raise InputError(f"speed must be > 0 m/s, got {speed}", field="speed")
+    if not duration > 0:
+        raise InputError(f"duration must be > 0 s, got {duration}", field="duration")
+    front = s0 + speed * duration + float(np.max(model.body_offsets))
+    if front > model.track_end + 1e-9:
+        raise InputError(
+            f"the track ends at {model.track_end:.1f} m but the front of the vehicle reaches "
+            f"{front:.1f} m; lengthen the track or shorten the run", field="distance")
+
+
+def _reason(model: AssembledModel, status: int, limit: float) -> str:
+    if status == ST_NAN:
+        return "state became non-finite (NaN/inf): unstable integration or diverging motion"
+    if status == ST_LATERAL:
+        return (f"lateral displacement of a wheelset relative to the rails exceeded {limit} m "
+                "(wheel climb or runaway hunting)")
+    return ""
+
+
+def _output(model: AssembledModel, speed: float, s0: float, t0: float, times, states, couts,
+            accs, n: int, status: str, reason: str) -> SimulationOutput:
+    topo = model.topology
+    ndof = model.ndof
+    names = topo.accelerometer_names
+    car_idx = [i for i, nm in enumerate(names) if nm.startswith("carbody")]
+    bog_idx = [i for i, nm in enumerate(names) if nm.startswith("bogie")]
+    c = couts[:n]
+    return SimulationOutput(
+        time=times[:n] - t0,
+        distance=s0 + speed * (times[:n] - t0),
+        displacement=states[:n, :ndof].copy(),
+        velocity=states[:n, ndof:2 * ndof].copy(),
+        dof_names=list(topo.dof_names),
+        dof_units=list(topo.dof_units),
+        carbody_acceleration=accs[:n][:, car_idx, :],
+        carbody_points=[names[i] for i in car_idx],
+        bogie_lateral_acceleration=accs[:n][:, bog_idx, 1],
+        lateral_force=c[..., O_Y].copy(),
+        vertical_force=c[..., O_Q].copy(),
+        longitudinal_creep_force=c[..., O_FX].copy(),
+        lateral_creep_force=c[..., O_FY].copy(),
+        spin_moment=c[..., O_MZ].copy(),
+        longitudinal_creepage=c[..., O_XIX].copy(),
+        lateral_creepage=c[..., O_XIY].copy(),
+        spin_creepage=c[..., O_SPIN].copy(),
+        normal_force=c[..., O_N].copy(),
+        wheel_rail_lateral_displacement=c[..., O_YREL].copy(),
+        wheelset_names=list(topo.contact_names),
+        static_axle_load=float(topo.static_axle_load),
+        total_mass=float(topo.total_mass),
+        speed=float(speed),
+        status=status,
+        reason=reason,
+        internal_states=states[:n, 2 * ndof:].copy(),
+    )
+
+
+def _args(model: AssembledModel):
+    a = model.arrays
+    return (a["bod"], a["tmap"], a["pmap"], a["minv"], a["eli"], a["elf"], a["ftab"],
+            a["ftab_n"], a["coi"], a["cof"], a["stoff"], a["bst"], a["acc"], model.trk,
+            model.track_start, model.track_step, model.ndof)
+
+
+def run_simulation(model: AssembledModel, speed: float, duration: float, solver: Any = None,
+                   start_distance: float | None = None, initial_state: np.ndarray | None = None,
+                   on_divergence: str = "raise") -> SimulationOutput:
+    """Integrate the model at constant speed with fixed-step RK4 (compiled loop).
+
+    Parameters
+    ----------
+    model : AssembledModel
+        Vehicle on a track (``engine.assembly.assemble``).
+    speed : float
+        Vehicle speed [m/s].
+    duration : float
+        Simulated time [s].
+    solver : SolverConfig or None
+        ``time_step`` [s], ``output_rate`` [Hz], ``max_lateral_displacement`` [m]; None uses
+        5e-4 s, 200 Hz, 0.05 m.
+    start_distance : float or None
+        Track distance of the vehicle reference at t = 0 [m]; default puts the rearmost body
+        on the first track sample.
+    initial_state : ndarray or None
+        Initial state (displacements, velocities, internal states) [SI]; default at rest.
+    on_divergence : str
+        ``"raise"`` (SimulationDiverged) or ``"return"`` (status ``"failed"``).
+
+    Returns
+    -------
+    SimulationOutput
+    """
+    h, rate, limit = _solver_values(solver)
+    decim = _decimation(h, rate)
+    s0 = default_start_distance(model) if start_distance is None else float(start_distance)
+    _check(model, speed, duration, s0)
+    nsteps = int(round(duration / h))
+    x0 = np.zeros(model.nstate) if initial_state is None else np.asarray(
+        initial_state, dtype=float).copy()
+    if x0.shape != (model.nstate,):
+        raise InputError(f"initial state must have {model.nstate} values, got {x0.shape}",
+                         field="initial_state")
+    t0 = s0 / speed
+    times, states, couts, accs, status, tstop, n = kernels.integrate(
+        x0, t0, h, nsteps, decim, float(speed), *_args(model), limit)
+    reason = _reason(model, int(status), limit)
+    if status != 0 and on_divergence == "raise":
+        raise SimulationDiverged(reason, float(tstop - t0))
+    return _output(model, speed, s0, t0, times, states, couts, accs, int(n),
+                   "ok" if status == 0 else "failed", reason)
+
+
+def run_batch(models: list[AssembledModel], speed: float, duration: float, solver: Any = None,
+              start_distance: float | None = None) -> list[SimulationOutput]:
+    """Run designs of one topology (same elements, different parameters) in one compiled call.
+
+    Failed designs come back with ``status = "failed"`` and a reason; nothing is raised.
+
+    Parameters
+    ----------
+    models : list of AssembledModel
+        Designs with identical topology and track.
+    speed : float
+        Vehicle speed [m/s].
+    duration : float
+        Simulated time [s].
+    solver : SolverConfig or None
+        Solver settings.
+    start_distance : float or None
+        Start of the vehicle reference on the track [m].
+    """
+    if not models:
+        return []
+    ref = models[0]
+    for m in models[1:]:
+        same = (m.arrays["eli"].shape == ref.arrays["eli"].shape
+                and np.array_equal(m.arrays["eli"], ref.arrays["eli"])
+                and np.array_equal(m.arrays["coi"], ref.arrays["coi"])
+                and np.array_equal(m.arrays["tmap"][:, :2], ref.arrays["tmap"][:, :2]))
+        if not same:
+            raise InputError("run_batch needs designs of one topology", field="vehicle")
+    h, rate, limit = _solver_values(solver)
+    decim = _decimation(h, rate)
+    s0 = default_start_distance(ref) if start_distance is None else float(start_distance)
+    _check(ref, speed, duration, s0)
+    nsteps = int(round(duration / h))
+    t0 = s0 / speed
+    a = ref.arrays
+    stack = {k: np.stack([m.arrays[k] for m in models]) for k in ("bod", "minv", "elf", "cof")}
+    times, states, couts, accs, status, tstop, stored = kernels.integrate_batch(
+        np.zeros(ref.nstate), t0, h, nsteps, decim, float(speed), stack["bod"], a["tmap"],
+        a["pmap"], stack["minv"], a["eli"], stack["elf"], a["ftab"], a["ftab_n"], a["coi"],
+        stack["cof"], a["stoff"], a["bst"], a["acc"], ref.trk, ref.track_start,
+        ref.track_step, ref.ndof, limit)
+    out = []
+    for d, m in enumerate(models):
+        st = int(status[d])
+        out.append(_output(m, speed, s0, t0, times[d], states[d], couts[d], accs[d],
+                           int(stored[d]), "ok" if st == 0 else "failed",
+                           _reason(m, st, limit)))
+    return out
+
+
+def evaluate_rhs(model: AssembledModel, speed: float, state: np.ndarray, distance: float,
+                 record: bool = False) -> tuple[np.ndarray, np.ndarray]:
+    """State derivative and contact outputs at one state, with the vehicle reference at
+    ``distance`` [m] on the track (returns (dx/dt [SI], contact outputs (nc, 2, 10)))."""
+    (bod, tmap, pmap, minv, eli, elf, ftab, ftab_n, coi, cof, stoff, bst, acc, trk, start,
+     step, ndof) = _args(model)
+    dx = np.zeros(model.nstate)
+    cout = np.zeros((coi.shape[0], 2, N_CONTACT_OUT))
+    work = np.zeros(kernels.work_size(bod.shape[0], ndof, stoff.shape[0]))
+    kernels.rhs(distance / speed, np.asarray(state, dtype=float), float(speed), bod, tmap, pmap,
+                minv, eli, elf, ftab, ftab_n, coi, cof, stoff, bst, trk, start, step, ndof, dx,
+                cout, record, work)
+    return dx, cout
+
+
+def equilibrium(model: AssembledModel, speed: float, distance: float,
+                guess: np.ndarray | None = None) -> np.ndarray:
+    """Displacements q with zero velocity and acceleration at a track position (steady curving).
+
+    Solved with ``scipy.optimize.root`` (Levenberg-Marquardt, which tolerates the singular
+    directions of free longitudinal motion) on the compiled right-hand side.
+
+    Parameters
+    ----------
+    model : AssembledModel
+        Vehicle on a track.
+    speed : float
+        Speed [m/s].
+    distance : float
+        Track distance of the vehicle reference [m]; the track must be uniform around it.
+    guess : ndarray or None
+        Initial displacements [SI].
+
+    Returns
+    -------
+    ndarray (ndof,)
+        Equilibrium displacements [m or rad].
+    """
+    from scipy.optimize import root
+
+    ndof = model.ndof
+    x = np.zeros(model.nstate)
+
+    def residual(q):
+        x[:ndof] = q
+        dx, _ = evaluate_rhs(model, speed, x, distance)
+        return dx[ndof:2 * ndof] * 1e-3
+
+    q0 = np.zeros(ndof) if guess is None else np.asarray(guess, dtype=float)
+    sol = root(residual, q0, method="lm", options={"xtol": 1e-14, "ftol": 1e-16,
+                                                   "maxiter": 20000})
+    return sol.x

@@ -1,0 +1,315 @@
+"""Topology builder: bodies, DOFs, force elements and contacts as plain arrays ("models are data").
+
+The presets (``vehicle.model_a``, ``vehicle.wheelset``) describe a vehicle with this builder; the
+compiled kernel (``engine.kernels``) evaluates any topology it produces. Array layouts are those
+documented in ``engine.kernels``.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from bogie_cli.vehicle.codes import (
+    C_B,
+    C_BRAIL,
+    C_CH,
+    C_CLEAR,
+    C_DELTA0,
+    C_F11,
+    C_F22,
+    C_F23,
+    C_F33,
+    C_KFL,
+    C_LAM,
+    C_MU,
+    C_PX,
+    C_QS,
+    C_R0,
+    C_SHARE,
+    E_ROTATIONAL,
+    E_SERIAL,
+    E_TABLE,
+    E_TRANSLATIONAL,
+    FLAG_GRAVITY,
+    FLAG_SPIN,
+    N_CONTACT_PARAMS,
+)
+
+COORDINATES = ("x", "y", "z", "roll", "pitch", "yaw")
+DOF_NAMES = {
+    "x": ("longitudinal_displacement", "m"),
+    "y": ("lateral_displacement", "m"),
+    "z": ("vertical_displacement", "m"),
+    "roll": ("roll_angle", "rad"),
+    "pitch": ("pitch_angle", "rad"),
+    "yaw": ("yaw_angle", "rad"),
+}
+AXIS = {name: i for i, name in enumerate(COORDINATES)}
+LAWS = {"linear": 0, "shen_hedrick_elkins": 1, "vermeulen_johnson": 2}
+MODES = {"rigid": 0, "elastic": 1, "table": 2}
+
+
+@dataclass
+class ContactParameters:
+    """Conical wheel-rail contact of one wheelset (all SI).
+
+    Attributes
+    ----------
+    rolling_radius : float
+        Nominal rolling radius r0 [m].
+    conicity : float
+        Equivalent conicity lambda [1].
+    half_contact_distance : float
+        Half lateral distance between the contact points b [m].
+    f11, f22 : float
+        Kalker longitudinal and lateral creep coefficients [N].
+    f23 : float
+        Lateral/spin creep coefficient [N m].
+    f33 : float
+        Spin creep coefficient [N m^2].
+    friction_coefficient : float
+        Friction coefficient [1].
+    law : str
+        ``linear``, ``shen_hedrick_elkins`` or ``vermeulen_johnson``.
+    gravitational_stiffness, spin_creep : bool
+        Switches of the lateral normal-force components and of spin creepage.
+    flange_clearance : float
+        Lateral flange clearance [m].
+    flange_stiffness : float
+        Lateral flange stiffness [N/m].
+    normal_contact : str
+        ``rigid`` (roll/height follow the rails) or ``elastic`` (Hertzian penetration).
+    hertz_coefficient : float
+        C in N = C delta^1.5 [N/m^1.5].
+    rail_half_distance : float
+        Half the rail-centre distance, converts cross level to roll [m].
+    """
+
+    rolling_radius: float = 0.46
+    conicity: float = 0.2
+    half_contact_distance: float = 0.75
+    f11: float = 10e6
+    f22: float = 10e6
+    f23: float = 0.0
+    f33: float = 0.0
+    friction_coefficient: float = 0.3
+    law: str = "linear"
+    gravitational_stiffness: bool = True
+    spin_creep: bool = True
+    flange_clearance: float = 0.0075
+    flange_stiffness: float = 2.0e7
+    normal_contact: str = "rigid"
+    hertz_coefficient: float = 9.19e10
+    rail_half_distance: float = 0.75
+
+
+@dataclass
+class Topology:
+    """A vehicle topology in plain arrays (see ``engine.kernels`` for the layout)."""
+
+    name: str
+    body_names: list[str] = field(default_factory=list)
+    bodies: list[list[float]] = field(default_factory=list)
+    dof_names: list[str] = field(default_factory=list)
+    dof_units: list[str] = field(default_factory=list)
+    tmap: list[list[float]] = field(default_factory=list)
+    pmap: list[list[float]] = field(default_factory=list)
+    eli: list[list[int]] = field(default_factory=list)
+    elf: list[list[float]] = field(default_factory=list)
+    element_names: list[str] = field(default_factory=list)
+    tables: list[np.ndarray] = field(default_factory=list)
+    n_internal: int = 0
+    coi: list[list[int]] = field(default_factory=list)
+    cof: list[list[float]] = field(default_factory=list)
+    contact_names: list[str] = field(default_factory=list)
+    accelerometers: list[list[float]] = field(default_factory=list)
+    accelerometer_names: list[str] = field(default_factory=list)
+    total_mass: float = 0.0
+    static_axle_load: float = 0.0
+
+    # -- bodies and DOFs -------------------------------------------------------------------
+    def add_body(self, name: str, mass: float, inertia: tuple[float, float, float],
+                 offset: float, height: float, dofs: tuple[str, ...] = COORDINATES,
+                 counts_in_mass: bool = True) -> int:
+        """Add a rigid body with the listed independent coordinates; returns its index.
+
+        Parameters
+        ----------
+        name : str
+            Body name used in output names (``carbody``, ``bogie_0``, ``wheelset_2``).
+        mass : float
+            Mass [kg].
+        inertia : tuple of float
+            Roll, pitch and yaw inertia [kg m^2].
+        offset : float
+            Longitudinal position of the body reference ahead of the vehicle reference [m].
+        height : float
+            Height of the body reference above the rail [m].
+        dofs : tuple of str
+            Independent coordinates among x, y, z, roll, pitch, yaw.
+        counts_in_mass : bool
+            False for kinematic frames that are not part of the vehicle.
+        """
+        b = len(self.bodies)
+        self.body_names.append(name)
+        self.bodies.append([mass, inertia[0], inertia[1], inertia[2], offset, height])
+        for coord in dofs:
+            self.add_dof(b, coord)
+        if counts_in_mass:
+            self.total_mass += mass
+        return b
+
+    def add_dof(self, body: int, coord: str) -> int:
+        """Make a coordinate of a body an independent DOF; returns the DOF index."""
+        j = len(self.dof_names)
+        label, unit = DOF_NAMES[coord]
+        self.dof_names.append(f"{self.body_names[body]}/{label}")
+        self.dof_units.append(unit)
+        self.tmap.append([6 * body + AXIS[coord], j, 1.0, 1.0])
+        return j
+
+    def couple(self, body: int, coord: str, dof: int, kinematic: float, force: float) -> None:
+        """Make a body coordinate depend on a DOF (e.g. wheelset roll = lambda/b y, Eq. 1)."""
+        self.tmap.append([6 * body + AXIS[coord], dof, kinematic, force])
+
+    def prescribe(self, body: int, coord: str, track_row: int, coefficient: float) -> None:
+        """Add coefficient x (track irregularity row) to a body coordinate."""
+        self.pmap.append([6 * body + AXIS[coord], track_row, coefficient])
+
+    # -- force elements --------------------------------------------------------------------
+    def spring_damper(self, name: str, bi: int, pi: tuple, bj: int, pj: tuple, axis: str,
+                      stiffness: float, damping: float) -> None:
+        """Linear spring-damper between two body points along a track-frame axis [N/m, N s/m]."""
+        self.eli.append([E_TRANSLATIONAL, bi, bj, AXIS[axis], 0])
+        self.elf.append([*pi, *pj, stiffness, damping, 0.0, 0.0])
+        self.element_names.append(name)
+
+    def torsion(self, name: str, bi: int, bj: int, axis: str, stiffness: float,
+                damping: float = 0.0) -> None:
+        """Torsional spring-damper on the relative rotation about an axis [N m/rad, N m s/rad]."""
+        self.eli.append([E_ROTATIONAL, bi, bj, AXIS[axis], 0])
+        self.elf.append([0.0, 0.0, 0.0, 0.0, 0.0, 0.0, stiffness, damping, 0.0, 0.0])
+        self.element_names.append(name)
+
+    def force_table(self, name: str, bi: int, pi: tuple, bj: int, pj: tuple, axis: str,
+                    deflection: np.ndarray, force: np.ndarray, damping: float = 0.0) -> None:
+        """Symmetric piecewise-linear spring (bump stop) given by a deflection-force table."""
+        self.eli.append([E_TABLE, bi, bj, AXIS[axis], len(self.tables)])
+        self.tables.append(np.column_stack([deflection, force]).astype(float))
+        self.elf.append([*pi, *pj, 0.0, damping, 0.0, 0.0])
+        self.element_names.append(name)
+
+    def serial_spring_damper(self, name: str, bi: int, pi: tuple, bj: int, pj: tuple,
+                             axis: str, stiffness: float, damping: float) -> None:
+        """Spring in series with a damper (one internal state, the damper stroke)."""
+        if damping <= 0:
+            raise ValueError("a serial spring-damper needs a positive damping")
+        self.eli.append([E_SERIAL, bi, bj, AXIS[axis], self.n_internal])
+        self.n_internal += 1
+        self.elf.append([*pi, *pj, stiffness, damping, 0.0, 0.0])
+        self.element_names.append(name)
+
+    # -- contacts and sensors --------------------------------------------------------------
+    def contact(self, name: str, body: int, params: ContactParameters, static_wheel_load: float,
+                longitudinal_offset: float = 0.0, share: float = 1.0) -> None:
+        """Add a conical wheel-rail contact (both wheels of one wheelset) on a body.
+
+        Parameters
+        ----------
+        name : str
+            Wheelset name for the outputs.
+        body : int
+            Body carrying the wheels.
+        params : ContactParameters
+            Contact parameters.
+        static_wheel_load : float
+            Static vertical load per wheel [N].
+        longitudinal_offset : float
+            Position of the axle ahead of the body reference [m].
+        share : float
+            Fraction of the body's vertical force and roll moment carried by this axle (rigid
+            normal contact) [1].
+        """
+        flags = (FLAG_GRAVITY if params.gravitational_stiffness else 0) | (
+            FLAG_SPIN if params.spin_creep else 0)
+        self.coi.append([body, MODES[params.normal_contact], LAWS[params.law], flags])
+        row = [0.0] * N_CONTACT_PARAMS
+        row[C_R0] = params.rolling_radius
+        row[C_LAM] = params.conicity
+        row[C_B] = params.half_contact_distance
+        row[C_F11], row[C_F22] = params.f11, params.f22
+        row[C_F23], row[C_F33] = params.f23, params.f33
+        row[C_MU] = params.friction_coefficient
+        row[C_CLEAR] = params.flange_clearance
+        row[C_KFL] = params.flange_stiffness
+        row[C_QS] = static_wheel_load
+        row[C_CH] = params.hertz_coefficient
+        cos_cone = 1.0 / np.sqrt(1.0 + params.conicity**2)
+        row[C_DELTA0] = (static_wheel_load / cos_cone / params.hertz_coefficient) ** (2.0 / 3.0)
+        row[C_PX] = longitudinal_offset
+        row[C_BRAIL] = params.rail_half_distance
+        row[C_SHARE] = share
+        self.cof.append(row)
+        self.contact_names.append(name)
+
+    def accelerometer(self, name: str, body: int, point: tuple[float, float, float]) -> None:
+        """Record the specific force at a body point (body frame, static 1 g removed)."""
+        self.accelerometers.append([float(body), *point])
+        self.accelerometer_names.append(name)
+
+    # -- arrays ----------------------------------------------------------------------------
+    def arrays(self) -> dict[str, np.ndarray]:
+        """The topology as the kernel's arrays."""
+        ndof = len(self.dof_names)
+        bod = np.asarray(self.bodies, dtype=float).reshape(-1, 6)
+        tmap = np.asarray(self.tmap, dtype=float).reshape(-1, 4)
+        mass_full = np.repeat(bod[:, 0:1], 3, axis=1)
+        diag = np.concatenate([mass_full, bod[:, 1:4]], axis=1).ravel()
+        # Generalised mass M = T^T diag(m) T with the force coefficients (rail-held
+        # coordinates carry no inertia of their own in the reduced model).
+        tforce = np.zeros((6 * bod.shape[0], ndof))
+        for fi, j, _ck, cf in tmap:
+            tforce[int(fi), int(j)] += cf
+        mass = tforce.T @ (diag[:, None] * tforce)
+        ntab = max(len(self.tables), 1)
+        npts = max([len(t) for t in self.tables], default=2)
+        ftab = np.zeros((ntab, npts, 2))
+        ftab_n = np.zeros(ntab, dtype=np.int64)
+        for k, t in enumerate(self.tables):
+            ftab[k, : len(t)] = t
+            ftab_n[k] = len(t)
+        # Stations: distinct track positions (body references, element points, axles) at which
+        # the kernel interpolates the track once per right-hand-side call.
+        stations: list[float] = []
+
+        def station(value: float) -> int:
+            for k, v in enumerate(stations):
+                if abs(v - value) < 1e-9:
+                    return k
+            stations.append(value)
+            return len(stations) - 1
+
+        bst = np.array([station(b[4]) for b in self.bodies] or [0], dtype=np.int64)
+        eli = [list(row) + [
+            station(self.bodies[row[1]][4] + self.elf[e][0]),
+            station(self.bodies[row[2]][4] + self.elf[e][3]) if row[2] >= 0 else 0]
+            for e, row in enumerate(self.eli)]
+        coi = [list(row) + [station(self.bodies[row[0]][4] + self.cof[c][C_PX])]
+               for c, row in enumerate(self.coi)]
+        return {
+            "stoff": np.asarray(stations, dtype=float),
+            "bst": bst,
+            "bod": bod,
+            "tmap": tmap,
+            "pmap": np.asarray(self.pmap, dtype=float).reshape(-1, 3),
+            "minv": np.linalg.inv(mass),
+            "eli": np.asarray(eli, dtype=np.int64).reshape(-1, 7),
+            "elf": np.asarray(self.elf, dtype=float).reshape(-1, 10),
+            "ftab": ftab,
+            "ftab_n": ftab_n,
+            "coi": np.asarray(coi, dtype=np.int64).reshape(-1, 5),
+            "cof": np.asarray(self.cof, dtype=float).reshape(-1, N_CONTACT_PARAMS),
+            "acc": np.asarray(self.accelerometers, dtype=float).reshape(-1, 4),
+        }

@@ -1,0 +1,113 @@
+"""Single-wheelset presets: Paper B wheelset (5 DOF, elastic normal contact) on primary
+suspension, the elastically restrained benchmark wheelset (REFERENCES 2.2) and the free wheelset
+(Klingel). A rigid two-axle bogie (both wheelsets on one body) is provided for Klingel's bogie
+wavelength.
+"""
+
+from __future__ import annotations
+
+from bogie_cli.vehicle.codes import TR_AL, TR_CL, TR_VL
+from bogie_cli.vehicle.topology import ContactParameters, Topology
+
+
+def _rail_held(topo: Topology, ws: int, cp: ContactParameters, jy: int) -> None:
+    """Roll and height of a rigid-contact wheelset follow the rails (thesis Eq. 1)."""
+    topo.couple(ws, "roll", jy, cp.conicity / cp.half_contact_distance, 0.0)
+    topo.prescribe(ws, "roll", TR_AL, -cp.conicity / cp.half_contact_distance)
+    topo.prescribe(ws, "roll", TR_CL, 0.5 / cp.rail_half_distance)
+    topo.prescribe(ws, "z", TR_VL, 1.0)
+
+
+def build_wheelset(mass: float, inertia: tuple, contact: ContactParameters, axle_load: float,
+                   support: str = "restrained", lateral_stiffness: float = 0.0,
+                   yaw_stiffness: float = 0.0, lateral_damping: float = 0.0,
+                   yaw_damping: float = 0.0, primary: dict | None = None,
+                   primary_half_spacing: float = 1.0, frame: str = "fixed",
+                   name: str = "wheelset") -> Topology:
+    """Single wheelset topology.
+
+    Parameters
+    ----------
+    mass : float
+        Wheelset mass [kg].
+    inertia : tuple of float
+        Roll, spin (pitch) and yaw inertia [kg m^2].
+    contact : ContactParameters
+        Wheel-rail contact; ``normal_contact = "rigid"`` gives 2 DOF (lateral, yaw),
+        ``"elastic"`` gives the 5 DOF of Paper B (lateral, vertical, roll, yaw, spin).
+    axle_load : float
+        Static vertical axle load on the rails [N].
+    support : str
+        ``restrained`` (springs to a fixed frame at the wheelset centre), ``primary`` (axle-box
+        springs per ``primary`` to a frame) or ``free``.
+    lateral_stiffness, yaw_stiffness : float
+        Restraint stiffnesses [N/m], [N m/rad].
+    lateral_damping, yaw_damping : float
+        Restraint dampings [N s/m], [N m s/rad].
+    primary : dict
+        ``{"x": (k, c), "y": (k, c), "z": (k, c)}`` per axle box [N/m, N s/m].
+    primary_half_spacing : float
+        Half lateral spacing of the axle boxes [m].
+    frame : str
+        ``fixed`` (the ideal track frame) or ``track_following`` (a frame that follows the
+        track irregularities: lateral alignment, vertical level, cross level).
+    name : str
+        Name of the model.
+    """
+    topo = Topology(name=name)
+    r0 = contact.rolling_radius
+    elastic = contact.normal_contact == "elastic"
+    dofs = ("y", "z", "roll", "yaw", "pitch") if elastic else ("y", "yaw")
+    ws = topo.add_body("wheelset_0", mass, inertia, 0.0, r0, dofs=dofs)
+    if not elastic:
+        _rail_held(topo, ws, contact, 0)
+    topo.static_axle_load = axle_load
+    topo.contact("wheelset_0", ws, contact, 0.5 * axle_load)
+    if support == "restrained":
+        topo.spring_damper("restraint_lateral", ws, (0.0, 0.0, 0.0), -1, (0.0, 0.0, 0.0), "y",
+                           lateral_stiffness, lateral_damping)
+        topo.torsion("restraint_yaw", ws, -1, "yaw", yaw_stiffness, yaw_damping)
+    elif support == "primary":
+        primary = primary or {"x": (31391e3, 15e3), "y": (3884e3, 2e3), "z": (1220e3, 4e3)}
+        fr = -1
+        if frame == "track_following":
+            fr = topo.add_body("frame", 0.0, (0.0, 0.0, 0.0), 0.0, r0, dofs=(),
+                               counts_in_mass=False)
+            topo.prescribe(fr, "y", TR_AL, 1.0)
+            topo.prescribe(fr, "z", TR_VL, 1.0)
+            topo.prescribe(fr, "roll", TR_CL, 0.5 / contact.rail_half_distance)
+        for side, sy in (("left", primary_half_spacing), ("right", -primary_half_spacing)):
+            for axis in ("x", "y", "z"):
+                kk, cc = primary[axis]
+                topo.spring_damper(f"primary_{axis}_{side}", ws, (0.0, sy, 0.0), fr,
+                                   (0.0, sy, 0.0), axis, kk, cc)
+    elif support != "free":
+        raise ValueError(f"unknown support {support!r}")
+    return topo
+
+
+def build_rigid_bogie(mass: float, yaw_inertia: float, half_wheelbase: float,
+                      contact: ContactParameters, axle_load: float) -> Topology:
+    """Two wheelsets rigidly joined in one body (lateral, yaw), for Klingel's bogie wavelength.
+
+    Parameters
+    ----------
+    mass : float
+        Total mass [kg].
+    yaw_inertia : float
+        Yaw inertia about the bogie centre [kg m^2].
+    half_wheelbase : float
+        Half wheelbase a [m].
+    contact : ContactParameters
+        Contact of each axle (rigid normal contact).
+    axle_load : float
+        Static axle load [N].
+    """
+    topo = Topology(name="rigid_bogie")
+    b = topo.add_body("bogie_0", mass, (1.0, 1.0, yaw_inertia), 0.0, contact.rolling_radius,
+                      dofs=("y", "yaw"))
+    topo.static_axle_load = axle_load
+    for k, sign in enumerate((1.0, -1.0)):
+        topo.contact(f"wheelset_{k}", b, contact, 0.5 * axle_load,
+                     longitudinal_offset=sign * half_wheelbase, share=0.5)
+    return topo
