@@ -159,6 +159,7 @@ def fastsim_nb(
     xi_l1 = xi / l1
     eta_l2 = eta / l2
     phi_l3 = phi / l3
+    inv_a2 = 1.0 / (a * a)
     if scheme == SCHEME_STRIPS:
         dy = 2.0 * b / ny
     else:
@@ -195,7 +196,7 @@ def fastsim_nb(
         started = False
         for i in range(nx):
             x = x_start - i * dx  # from the leading edge (+x) to the trailing edge
-            r = ry - (x / a) ** 2
+            r = ry - x * x * inv_a2
             if r <= 0.0:
                 # outside the ellipse (grid scheme only): no traction; next interior element
                 # starts again from zero
@@ -231,9 +232,9 @@ def fastsim_nb(
             else:
                 pn = pressure_scale * math.sqrt(r)
             limit = friction * pn
-            magnitude = math.sqrt(px_trial * px_trial + py_trial * py_trial)
-            if magnitude > limit:
-                factor = limit / magnitude
+            magnitude2 = px_trial * px_trial + py_trial * py_trial
+            if magnitude2 > limit * limit:
+                factor = limit / math.sqrt(magnitude2)
                 px_new = px_trial * factor
                 py_new = py_trial * factor
                 slipping = True
@@ -257,6 +258,65 @@ def fastsim_nb(
             px = px_new
             py = py_new
             x_previous = x
+            strip_fx += px
+            strip_fy += py
+            strip_mx += x * py
+        area = dx * dy
+        fx += strip_fx * area
+        fy += strip_fy * area
+        mz += (strip_mx - y * strip_fx) * area
+    return fx, fy, mz
+
+
+@njit(cache=True)
+def _fastsim_strips_forces_nb(a, b, normal_force, friction, xi, eta, phi, l1, l2, l3, nx, ny,
+                              bound):
+    """Forces only, strip scheme: the same arithmetic as :func:`fastsim_nb`, hoisted for speed."""
+    if bound == BOUND_PARABOLIC:
+        pressure_scale = 2.0 * normal_force / (math.pi * a * b)
+    else:
+        pressure_scale = 1.5 * normal_force / (math.pi * a * b)
+    mu_scale = friction * pressure_scale
+    xi_l1 = xi / l1
+    eta_l2 = eta / l2
+    phi_l3 = phi / l3
+    inv_a2 = 1.0 / (a * a)
+    dy = 2.0 * b / ny
+    fx = 0.0
+    fy = 0.0
+    mz = 0.0
+    for j in range(ny):
+        y = -b + (j + 0.5) * dy
+        ry = 1.0 - (y / b) ** 2
+        half_length = a * math.sqrt(ry)
+        dx = 2.0 * half_length / nx
+        dpx = -dx * (xi_l1 - phi_l3 * y)  # constant along the strip
+        # first element: half a step from the leading edge, slip at the mid-point
+        x = half_length - 0.5 * dx
+        px = 0.5 * dpx
+        py = -0.5 * dx * (eta_l2 + phi_l3 * (x + 0.25 * dx))
+        # later elements: full steps, slip at the mid-point x + dx/2, decreasing by dx each step
+        dpy = -dx * (eta_l2 + phi_l3 * (x - 0.5 * dx))
+        dpy_change = dx * dx * phi_l3
+        strip_fx = 0.0
+        strip_fy = 0.0
+        strip_mx = 0.0
+        for i in range(nx):
+            if i > 0:
+                x -= dx
+                px += dpx
+                py += dpy
+                dpy += dpy_change
+            r = ry - x * x * inv_a2
+            if bound == BOUND_PARABOLIC:
+                limit = mu_scale * r
+            else:
+                limit = mu_scale * math.sqrt(max(r, 0.0))
+            magnitude2 = px * px + py * py
+            if magnitude2 > limit * limit:
+                factor = limit / math.sqrt(magnitude2)
+                px *= factor
+                py *= factor
             strip_fx += px
             strip_fy += py
             strip_mx += x * py
@@ -328,6 +388,11 @@ def fastsim_forces_nb(
     l1, l2, l3 = fastsim_flexibilities_nb(
         semi_axis_x, semi_axis_y, shear_modulus, poisson_ratio, table
     )
+    if scheme == SCHEME_STRIPS:
+        return _fastsim_strips_forces_nb(
+            semi_axis_x, semi_axis_y, normal_force, friction, xi, eta, phi, l1, l2, l3, nx, ny,
+            bound,
+        )
     dummy = np.empty((0, 0))
     return fastsim_nb(
         semi_axis_x, semi_axis_y, normal_force, friction, xi, eta, phi, l1, l2, l3,

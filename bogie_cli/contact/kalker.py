@@ -136,16 +136,24 @@ def kalker_coefficients_nb(axis_ratio, poisson_ratio, table):
     w0 = (nu - 0.25) * (nu - 0.5) * 8.0
     w1 = -(nu - 0.5) * nu * 16.0
     w2 = nu * (nu - 0.25) * 8.0
-    out = np.empty(3)
-    for coefficient in range(3):
-        inverse = 0.0
-        for column, lagrange in ((0, w0), (1, w1), (2, w2)):
-            value = (1.0 - weight) * table[case, row, coefficient, column] + weight * table[
-                case, row + 1, coefficient, column
-            ]
-            inverse += lagrange / value
-        out[coefficient] = 1.0 / inverse
-    return out[0], out[1], out[2]
+    return (
+        _nu_interpolated(table, case, row, weight, 0, w0, w1, w2),
+        _nu_interpolated(table, case, row, weight, 1, w0, w1, w2),
+        _nu_interpolated(table, case, row, weight, 2, w0, w1, w2),
+    )
+
+
+@njit(cache=True)
+def _nu_interpolated(table, case, row, weight, coefficient, w0, w1, w2):
+    """1/C through nu = 0, 0.25, 0.5 (Lagrange weights w0..w2) of the g-interpolated rows."""
+    inverse = 0.0
+    for column in range(3):
+        value = (1.0 - weight) * table[case, row, coefficient, column] + weight * table[
+            case, row + 1, coefficient, column
+        ]
+        lagrange = w0 if column == 0 else (w1 if column == 1 else w2)
+        inverse += lagrange / value
+    return 1.0 / inverse
 
 
 def kalker_coefficients(axis_ratio, poisson_ratio):
