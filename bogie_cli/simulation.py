@@ -345,3 +345,50 @@ __all__ = [
     "simulate_to_file",
     "write_result",
 ]
+
+
+def scenario_critical_speed(
+    scenario_path: str | Path,
+    overrides: Mapping[str, Any] | None = None,
+    speed_range: tuple[float, float] | None = None,
+    scan_points: int = 30,
+) -> dict[str, Any]:
+    """Linear critical speed and hunting frequency of a scenario's vehicle (``bogie stability``).
+
+    The model is linearised on perfect tangent track with linear creep (the scenario's track
+    and creep saturation do not enter). The default search range is 0.1 to 3 times the
+    scenario speed.
+
+    Returns
+    -------
+    dict
+        ``critical_speed`` [m/s] (None when stable in the whole range), ``hunting_frequency``
+        [Hz], ``stable_in_range``, ``speed_range`` [m/s], ``speeds`` [m/s] and
+        ``max_real_part`` [1/s] of the scan.
+    """
+    from bogie_cli.engine.assembly import assemble
+    from bogie_cli.engine.stability import critical_speed
+
+    loaded = load_scenario(scenario_path, dict(overrides or {}))
+    config = loaded.config
+    if speed_range is None:
+        speed_range = (0.1 * config.speed, 3.0 * config.speed)
+    low, high = speed_range
+    if not (0.0 < low < high):
+        raise InputError(f"speed range must satisfy 0 < low < high, got {low} .. {high} m/s.",
+                         field="speed_range")
+    result = critical_speed(assemble(config.vehicle, None), (low, high), n_scan=scan_points)
+    stable = bool(result.stable_in_range)
+    return {
+        "scenario": config.name,
+        "vehicle_model": config.vehicle.model,
+        "critical_speed": None if stable else float(result.critical_speed),
+        "critical_speed_kmh": None if stable else float(result.critical_speed) * 3.6,
+        "hunting_frequency": None if stable else float(result.hunting_frequency),
+        "stable_in_range": stable,
+        "speed_range": [float(low), float(high)],
+        "speeds": result.speeds,
+        "max_real_part": result.max_real_part,
+        "units": {"critical_speed": "m/s", "critical_speed_kmh": "km/h",
+                  "hunting_frequency": "Hz", "max_real_part": "1/s"},
+    }
