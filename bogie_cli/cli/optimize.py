@@ -1,0 +1,65 @@
+"""``bogie optimize``: multiobjective optimisation study (NSGA-II/III), checkpoint and resume."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import typer
+
+from bogie_cli.io.yaml_files import parse_override
+
+SET_HELP = (
+    "Override a field of the study: dotted.path=value (repeatable), e.g. "
+    "--set algorithm.generations=3 or --set overrides.distance=300 (every scenario)."
+)
+
+
+def optimize(
+    study: Path = typer.Argument(..., help="Study YAML file (kind: optimize)."),
+    output: Path = typer.Option(..., "-o", "--output", help="Study file (HDF5) to write."),
+    jobs: int = typer.Option(1, "-j", "--jobs", min=1,
+                             help="Local worker processes (1: run in this process)."),
+    scheduler: str = typer.Option(None, "--scheduler",
+                                  help="Dask scheduler address, e.g. tcp://node01:8786."),
+    scheduler_file: Path = typer.Option(None, "--scheduler-file",
+                                        help="Dask scheduler file (dask scheduler "
+                                        "--scheduler-file)."),
+    resume: bool = typer.Option(False, "--resume",
+                                help="Continue the interrupted study stored in OUTPUT."),
+    overwrite: bool = typer.Option(False, "--overwrite", help="Replace an existing OUTPUT."),
+    set_: list[str] = typer.Option(None, "--set", help=SET_HELP, metavar="PATH=VALUE"),
+    quiet: bool = typer.Option(False, "--quiet", "-q",
+                               help="No progress line and no summary."),
+) -> None:
+    """Run a multiobjective optimisation study (thesis Eq. 27) and write the study file."""
+    from bogie_cli.studies.optimize import run_optimize_study
+    from bogie_cli.studies.runner import make_runner
+
+    overrides = dict(parse_override(item) for item in (set_ or []))
+    runner = make_runner(workers=jobs, scheduler=scheduler, scheduler_file=scheduler_file)
+    try:
+        result = run_optimize_study(
+            study, output, overrides=overrides, runner=runner, resume=resume,
+            overwrite=overwrite, progress=False if quiet else None,
+        )
+    finally:
+        runner.close()
+    if quiet:
+        return
+    hv = result.hypervolume[-1] if result.hypervolume else float("nan")
+    typer.echo(
+        f"{result.output}: {result.generations} generations, {result.evaluations} designs "
+        f"evaluated ({result.failed} failed), Pareto front of {len(result.pareto_objectives)} "
+        f"designs, hypervolume {hv:.6g} ({runner.describe()})."
+    )
+    if len(result.pareto_objectives):
+        names = ", ".join(result.objective_names)
+        low = result.pareto_objectives.min(axis=0)
+        high = result.pareto_objectives.max(axis=0)
+        ranges = ", ".join(f"{a:.4g}..{b:.4g}" for a, b in zip(low, high, strict=True))
+        typer.echo(f"front ranges ({names}): {ranges}")
+
+
+def register(app: typer.Typer) -> None:
+    """Add the ``optimize`` command to the ``bogie`` app."""
+    app.command("optimize")(optimize)

@@ -1,0 +1,453 @@
+"""Study runner: evaluate batches of jobs in-process, in local processes, or on a Dask cluster.
+
+A :class:`Job` is a picklable description (an :class:`EvaluatorSpec`, an overrides mapping and a
+seed); :func:`run_job` runs one job anywhere and never raises for a failed design: a diverged
+simulation, an exception or a NaN metric gives a :class:`JobResult` with ``status="failed"`` and
+the reason, which studies treat as an infeasible design. Bad input (:class:`InputError`, e.g. a
+parameter path that does not exist) is fatal and is raised again in the calling process, since
+every other design would fail the same way.
+
+Executors follow ``concurrent.futures`` (ARCHITECTURE style rule 9): :meth:`JobRunner.executor`
+is a ``concurrent.futures.Executor`` (``InProcessExecutor``, ``ProcessPoolExecutor`` with the
+``spawn`` start method so numba and threads in the parent are never forked, or
+``distributed.Client.get_executor()``). A worker that dies takes its jobs with it: the process
+pool is rebuilt and the lost jobs resubmitted (at most ``max_attempts`` times per job); Dask
+reschedules tasks of a lost worker itself and raises ``KilledWorker`` after repeated losses,
+which is handled the same way. SLURM/PBS users start a scheduler and workers with
+``dask scheduler --scheduler-file`` / ``dask worker --scheduler-file`` (see
+``examples/slurm/``) or with ``dask-jobqueue`` and pass the address or the scheduler file.
+"""
+
+from __future__ import annotations
+
+import concurrent.futures as cf
+import importlib
+import math
+import multiprocessing
+import os
+import sys
+import time
+from collections.abc import Callable, Mapping, Sequence
+from concurrent.futures.process import BrokenProcessPool
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any, Literal
+
+from bogie_cli.errors import InputError, SimulationDiverged
+
+ExecutorKind = Literal["inprocess", "processes", "dask"]
+
+
+@dataclass(frozen=True)
+class EvaluatorSpec:
+    """What evaluates a job, as plain picklable data.
+
+    Attributes
+    ----------
+    kind : {"scenario", "problem", "callable"}
+        ``scenario``: ``bogie_cli.simulation.evaluate_scenario_metrics`` on the scenario file
+        ``target``; ``problem``: the built-in analytic problem ``target``; ``callable``: the
+        function ``"package.module:function"`` called as ``f(overrides, seed, **options)``.
+    target : str
+        Scenario path, problem name or ``module:function``.
+    options : tuple of (str, Any)
+        Scenario-level overrides (``scenario``) or keyword options (``problem``, ``callable``),
+        stored as sorted pairs so the spec is hashable.
+    """
+
+    kind: Literal["scenario", "problem", "callable"]
+    target: str
+    options: tuple[tuple[str, Any], ...] = ()
+
+    @classmethod
+    def scenario(cls, path: str | Path, overrides: Mapping[str, Any] | None = None
+                 ) -> EvaluatorSpec:
+        """Spec evaluating the scenario file ``path`` with base ``overrides`` (SI units)."""
+        return cls("scenario", str(path), tuple(sorted((overrides or {}).items())))
+
+    @classmethod
+    def problem(cls, name: str, **options: Any) -> EvaluatorSpec:
+        """Spec evaluating the built-in problem ``name``."""
+        return cls("problem", name, tuple(sorted(options.items())))
+
+    @classmethod
+    def function(cls, target: str, **options: Any) -> EvaluatorSpec:
+        """Spec calling ``"module:function"`` with keyword ``options``."""
+        return cls("callable", target, tuple(sorted(options.items())))
+
+
+@dataclass(frozen=True)
+class Job:
+    """One evaluation: evaluator, design overrides (SI units) and seed.
+
+    Attributes
+    ----------
+    evaluator : EvaluatorSpec
+        What to run.
+    overrides : dict
+        Dotted-path parameter values of the design [SI].
+    seed : int or None
+        Seed of the evaluation (None: the scenario's own) [1].
+    """
+
+    evaluator: EvaluatorSpec
+    overrides: dict[str, Any]
+    seed: int | None = None
+
+
+@dataclass
+class JobResult:
+    """Outcome of one job.
+
+    Attributes
+    ----------
+    status : {"ok", "failed", "error"}
+        ``failed`` for a design that diverged, raised or gave NaN; ``error`` for bad input
+        (fatal for the study).
+    metrics : dict
+        Metric values by name (SI units); empty unless ``ok``.
+    reason : str
+        Why the job failed; empty when ``ok``.
+    elapsed : float
+        Wall time of the evaluation [s].
+    attempts : int
+        How many times the job was submitted (more than 1 after a worker died) [1].
+    """
+
+    status: str
+    metrics: dict[str, float] = field(default_factory=dict)
+    reason: str = ""
+    elapsed: float = 0.0
+    attempts: int = 1
+    error_file: str | None = None
+    error_field: str | None = None
+
+    @property
+    def ok(self) -> bool:
+        """True when the evaluation succeeded."""
+        return self.status == "ok"
+
+
+def _resolve_callable(target: str) -> Callable[..., Mapping[str, float]]:
+    module_name, _, function_name = target.partition(":")
+    if not module_name or not function_name:
+        raise InputError(f"evaluator '{target}' must have the form package.module:function.")
+    try:
+        module = importlib.import_module(module_name)
+    except ImportError as error:
+        raise InputError(f"cannot import evaluator module '{module_name}' ({error}).") from None
+    function = getattr(module, function_name, None)
+    if function is None:
+        raise InputError(f"module '{module_name}' has no function '{function_name}'.")
+    return function
+
+
+def _evaluate(job: Job) -> Mapping[str, float]:
+    spec = job.evaluator
+    options = dict(spec.options)
+    if spec.kind == "scenario":
+        # Imported here so the runner works (and is tested) before the simulation layer exists,
+        # and so workers import the engine only when they need it.
+        from bogie_cli.simulation import evaluate_scenario_metrics
+
+        return evaluate_scenario_metrics(spec.target, {**options, **job.overrides}, job.seed)
+    if spec.kind == "problem":
+        from bogie_cli.studies.problems import evaluate_problem
+
+        return evaluate_problem(job.overrides, job.seed, name=spec.target, **options)
+    if spec.kind == "callable":
+        return _resolve_callable(spec.target)(job.overrides, job.seed, **options)
+    raise InputError(f"unknown evaluator kind '{spec.kind}'.")
+
+
+def run_job(job: Job) -> JobResult:
+    """Run one job and classify its outcome; never raises for a failing design.
+
+    Parameters
+    ----------
+    job : Job
+        The job to run.
+
+    Returns
+    -------
+    JobResult
+        ``ok`` with the metrics, ``failed`` (diverged, exception, NaN or non-numeric metric) with
+        the reason, or ``error`` for bad input.
+    """
+    start = time.perf_counter()
+    try:
+        raw = _evaluate(job)
+        metrics = {str(key): float(value) for key, value in dict(raw).items()}
+    except InputError as error:
+        return JobResult("error", reason=error.message, elapsed=time.perf_counter() - start,
+                         error_file=error.file, error_field=error.field)
+    except SimulationDiverged as error:
+        return JobResult("failed", reason=f"diverged: {error}",
+                         elapsed=time.perf_counter() - start)
+    except Exception as error:  # noqa: BLE001 - a failing design must not stop the study
+        return JobResult("failed", reason=f"{type(error).__name__}: {error}",
+                         elapsed=time.perf_counter() - start)
+    elapsed = time.perf_counter() - start
+    bad = sorted(key for key, value in metrics.items() if not math.isfinite(value))
+    if bad:
+        return JobResult("failed", reason=f"non-finite metrics: {', '.join(bad)}",
+                         elapsed=elapsed)
+    return JobResult("ok", metrics=metrics, elapsed=elapsed)
+
+
+class InProcessExecutor(cf.Executor):
+    """``concurrent.futures.Executor`` that runs each call at submission, in this process."""
+
+    def submit(self, fn: Callable[..., Any], /, *args: Any, **kwargs: Any) -> cf.Future:
+        future: cf.Future = cf.Future()
+        try:
+            future.set_result(fn(*args, **kwargs))
+        except BaseException as error:  # noqa: BLE001 - delivered through the future
+            future.set_exception(error)
+        return future
+
+
+def _worker_initializer(cache_dir: str | None) -> None:
+    # Spawned workers inherit the environment; make sure numba's cache is shared with the parent
+    # so kernels compiled once are loaded, not recompiled, by every worker.
+    if cache_dir:
+        os.environ.setdefault("NUMBA_CACHE_DIR", cache_dir)
+
+
+class JobRunner:
+    """Evaluate batches of jobs on one executor, resubmitting jobs lost with a dead worker.
+
+    Parameters
+    ----------
+    kind : {"inprocess", "processes", "dask"}
+        Executor kind.
+    workers : int
+        Worker processes for ``processes`` [1].
+    scheduler : str, optional
+        Dask scheduler address (``tcp://host:8786``) for ``dask``.
+    scheduler_file : str or Path, optional
+        Dask scheduler file (written by ``dask scheduler --scheduler-file``) for ``dask``.
+    client : distributed.Client, optional
+        An existing Dask client (e.g. on a ``LocalCluster``) for ``dask``; not closed here.
+    max_attempts : int
+        Submissions of a job before it is recorded as failed because its worker died [1].
+    """
+
+    def __init__(
+        self,
+        kind: ExecutorKind = "inprocess",
+        workers: int = 1,
+        scheduler: str | None = None,
+        scheduler_file: str | Path | None = None,
+        client: Any = None,
+        max_attempts: int = 3,
+    ):
+        if kind not in ("inprocess", "processes", "dask"):
+            raise InputError(f"executor must be inprocess, processes or dask, got '{kind}'.")
+        if workers < 1:
+            raise InputError(f"the number of workers must be at least 1, got {workers}.",
+                             field="-j")
+        self.kind = kind
+        self.workers = int(workers)
+        self.max_attempts = int(max_attempts)
+        self._scheduler = scheduler
+        self._scheduler_file = None if scheduler_file is None else str(scheduler_file)
+        self._client = client
+        self._own_client = False
+        self._executor: cf.Executor | None = None
+        self.resubmitted = 0
+
+    @property
+    def executor(self) -> cf.Executor:
+        """The ``concurrent.futures.Executor`` jobs are submitted to (created on first use)."""
+        if self._executor is None:
+            self._executor = self._make_executor()
+        return self._executor
+
+    def _make_executor(self) -> cf.Executor:
+        if self.kind == "inprocess":
+            return InProcessExecutor()
+        if self.kind == "processes":
+            context = multiprocessing.get_context("spawn")
+            return cf.ProcessPoolExecutor(
+                max_workers=self.workers,
+                mp_context=context,
+                initializer=_worker_initializer,
+                initargs=(os.environ.get("NUMBA_CACHE_DIR"),),
+            )
+        return self._dask_client().get_executor(pure=False)
+
+    def _dask_client(self) -> Any:
+        if self._client is None:
+            try:
+                from distributed import Client
+            except ImportError:  # pragma: no cover - distributed is a dependency
+                raise InputError("the dask executor needs the 'distributed' package.") from None
+            if self._scheduler_file is not None:
+                if not Path(self._scheduler_file).exists():
+                    raise InputError("the Dask scheduler file does not exist.",
+                                     file=self._scheduler_file, field="--scheduler-file")
+                self._client = Client(scheduler_file=self._scheduler_file, timeout="30s")
+            elif self._scheduler is not None:
+                try:
+                    self._client = Client(self._scheduler, timeout="30s")
+                except OSError as error:
+                    raise InputError(
+                        f"cannot connect to the Dask scheduler at {self._scheduler} ({error}).",
+                        field="--scheduler",
+                    ) from None
+            else:
+                raise InputError("the dask executor needs --scheduler or --scheduler-file.")
+            self._own_client = True
+        return self._client
+
+    def describe(self) -> str:
+        """One-line description of the executor, for provenance."""
+        if self.kind == "processes":
+            return f"processes ({self.workers} workers, spawn)"
+        if self.kind == "dask":
+            where = self._scheduler or self._scheduler_file or "client"
+            return f"dask ({where})"
+        return "inprocess"
+
+    def evaluate(
+        self,
+        jobs: Sequence[Job],
+        on_result: Callable[[int, JobResult], None] | None = None,
+    ) -> list[JobResult]:
+        """Evaluate ``jobs``; results come back in job order whatever the completion order.
+
+        Parameters
+        ----------
+        jobs : sequence of Job
+            The batch.
+        on_result : callable, optional
+            ``on_result(index, result)`` called in this process as each job completes (progress,
+            incremental archiving).
+
+        Raises
+        ------
+        InputError
+            If a job reports bad input (fatal: every design would fail the same way).
+        """
+        results: list[JobResult | None] = [None] * len(jobs)
+        attempts = [0] * len(jobs)
+        pending = list(range(len(jobs)))
+        last_error: BaseException | None = None
+        while pending:
+            futures: dict[cf.Future, int] = {}
+            for index in pending:
+                attempts[index] += 1
+                futures[self.executor.submit(run_job, jobs[index])] = index
+            lost: list[int] = []
+            for future in cf.as_completed(futures):
+                index = futures[future]
+                try:
+                    result = future.result()
+                except (BrokenProcessPool, cf.CancelledError) as error:
+                    lost.append(index)
+                    last_error = error
+                    continue
+                except Exception as error:  # noqa: BLE001 - e.g. distributed.KilledWorker
+                    if type(error).__name__ != "KilledWorker":
+                        raise
+                    lost.append(index)
+                    last_error = error
+                    continue
+                result.attempts = attempts[index]
+                if result.status == "error":
+                    raise InputError(result.reason, file=result.error_file,
+                                     field=result.error_field)
+                results[index] = result
+                if on_result is not None:
+                    on_result(index, result)
+            if lost and self.kind == "processes":
+                # A broken pool cannot be reused: shut it down and start a fresh one.
+                broken, self._executor = self._executor, None
+                if broken is not None:
+                    broken.shutdown(wait=True, cancel_futures=True)
+            pending = []
+            for index in sorted(lost):
+                if attempts[index] >= self.max_attempts:
+                    result = JobResult(
+                        "failed",
+                        reason=f"worker died {attempts[index]} times running this job "
+                        f"({type(last_error).__name__})",
+                        attempts=attempts[index],
+                    )
+                    results[index] = result
+                    if on_result is not None:
+                        on_result(index, result)
+                else:
+                    pending.append(index)
+                    self.resubmitted += 1
+        return [r for r in results if r is not None]
+
+    def close(self) -> None:
+        """Shut the executor down (and the Dask client if this runner created it)."""
+        if self._executor is not None and self.kind != "dask":
+            self._executor.shutdown(wait=True)
+        self._executor = None
+        if self._own_client and self._client is not None:
+            self._client.close()
+            self._client = None
+            self._own_client = False
+
+    def __enter__(self) -> JobRunner:
+        return self
+
+    def __exit__(self, *exc: object) -> None:
+        self.close()
+
+
+def make_runner(
+    workers: int = 1,
+    scheduler: str | None = None,
+    scheduler_file: str | Path | None = None,
+    client: Any = None,
+) -> JobRunner:
+    """Runner for the CLI options: ``-j 1`` in-process, ``-j N`` processes, a scheduler -> Dask."""
+    if scheduler is not None and scheduler_file is not None:
+        raise InputError("give either --scheduler or --scheduler-file, not both.",
+                         field="--scheduler")
+    if scheduler is not None or scheduler_file is not None or client is not None:
+        return JobRunner("dask", scheduler=scheduler, scheduler_file=scheduler_file,
+                         client=client)
+    if workers > 1:
+        return JobRunner("processes", workers=workers)
+    return JobRunner("inprocess", workers=1)
+
+
+class ProgressLine:
+    """One-line progress display on stderr, redrawn in place; silent when not a TTY.
+
+    Parameters
+    ----------
+    enabled : bool or None
+        Force on/off; None: on when stderr is a terminal.
+    """
+
+    def __init__(self, enabled: bool | None = None):
+        self.enabled = sys.stderr.isatty() if enabled is None else bool(enabled)
+        self._last = 0.0
+        self._width = 0
+
+    def update(self, text: str, force: bool = False) -> None:
+        """Redraw the line (at most 10 times a second unless ``force``)."""
+        if not self.enabled:
+            return
+        now = time.monotonic()
+        if not force and now - self._last < 0.1:
+            return
+        self._last = now
+        padding = max(0, self._width - len(text))
+        sys.stderr.write("\r" + text + " " * padding)
+        sys.stderr.flush()
+        self._width = len(text)
+
+    def close(self) -> None:
+        """End the line."""
+        if self.enabled and self._width:
+            sys.stderr.write("\n")
+            sys.stderr.flush()
+            self._width = 0
