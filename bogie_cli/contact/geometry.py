@@ -541,8 +541,11 @@ def contact_table(wheel_left: Profile, rail_left: Profile, **options) -> Contact
     return contact_geometry(wheel_left, rail_left, **options).table
 
 
-def flange_jump(table: ContactTable, side: int = 0, min_jump: float = 2.0e-3):
+def flange_jump(table: ContactTable, side: int = 0, min_step: float = math.radians(10.0)):
     """Lateral displacement interval where the contact on one wheel jumps to the flange.
+
+    The jump is the largest step of the contact angle of that wheel between neighbouring
+    lateral positions (the contact leaves the tread or flange root for the flange flank).
 
     Parameters
     ----------
@@ -550,19 +553,19 @@ def flange_jump(table: ContactTable, side: int = 0, min_jump: float = 2.0e-3):
         Table on an increasing grid.
     side : int
         0 for the left wheel (jump at positive y), 1 for the right wheel (negative y).
-    min_jump : float
-        Smallest jump of the contact point along the wheel that counts as a jump [m].
+    min_step : float
+        Smallest step of the contact angle that counts as a jump [rad].
 
     Returns
     -------
     tuple of float or None
-        ``(y_before, y_after)`` bracketing the largest jump of the wheel contact point, or
-        ``None`` if no jump exceeds ``min_jump`` [m].
+        ``(y_before, y_after)`` bracketing the largest step, increasing, or ``None`` if no step
+        exceeds ``min_step`` [m].
     """
     ys = table.lateral_displacement
-    lateral = table.wheel_contact_lateral[:, side]
-    jumps = np.abs(np.diff(lateral))
-    if jumps.size == 0 or not np.any(jumps > min_jump):
+    angle = table.contact_angle[:, side]
+    steps = np.abs(np.diff(angle))
+    if steps.size == 0 or not np.any(steps > min_step):
         return None
-    k = int(np.nanargmax(jumps))
+    k = int(np.nanargmax(steps))
     return float(ys[k]), float(ys[k + 1])

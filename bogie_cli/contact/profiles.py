@@ -58,9 +58,9 @@ MIN_PROFILE_POINTS = 10
 DEFAULT_FLANGE_BACK_OFFSET = 0.070
 #: Slope beyond which a profile part is treated as a side face and cut off [-].
 DEFAULT_MAX_SLOPE = 8.0
-#: Smoothing weight of the spline in (mm, mm) units: the fit stays within ~1 um of clean data
+#: Smoothing weight of the spline in (mm, mm) units: the fit stays within 0.3 um of the points
 #: while removing the 1e-3 mm rounding noise of typical files from the curvature.
-DEFAULT_SMOOTHING = 1.0e-3
+DEFAULT_SMOOTHING = 1.0e-4
 
 
 def _prepare_points(lateral, height, name, source, field_name):
