@@ -15,8 +15,11 @@ Linear creep forces (on the wheel, opposing the creepage; Kalker's convention):
     Fx = -f11 xi,   Fy = -f22 eta - f23 phi,   Mz = f23 eta - f33 phi
 
 with ``f11 = G a b C11``, ``f22 = G a b C22``, ``f23 = G (ab)^1.5 C23``, ``f33 = G (ab)^2 C33``.
-C33 is **not** provided: it is not in the table CONTACT ships, and we have not sourced a copy of
-Kalker's C33 column we can check; callers that need it must pass it explicitly.
+C33 is not in the table CONTACT ships. :func:`kalker_c33_unverified` gives the C33 column of
+Kalker's table as widely reproduced in the literature, **not checked against Kalker's primary
+document** ([U] in the project's terms); at a/b = 0.5, 1 and 2 it agrees with CONTACT's exact
+spin moment at small spin within 0.4 %, 0.1 % and 3.2 %. Nothing uses it by default: callers
+that want the ``-f33 phi`` moment pass ``spin_coefficient_c33`` explicitly.
 
 FASTSIM's flexibilities (Kalker 1982) follow from the coefficients:
 ``L1 = 8a/(3 C11 G)``, ``L2 = 8a/(3 C22 G)``, ``L3 = pi a^2/(4 G sqrt(ab) C23)``.
@@ -41,6 +44,8 @@ __all__ = [
     "fastsim_flexibilities",
     "fastsim_flexibilities_nb",
     "linear_creep_forces",
+    "kalker_c33_unverified",
+    "KALKER_C33_UNVERIFIED",
 ]
 
 #: Poisson's ratios of the three columns of Table E.3 [-].
@@ -78,6 +83,20 @@ _TABLE_A_GT_B = (
 #: Kalker's Table E.3 as an array of shape (2, 10, 3, 3): [a<b | a>b, row g=0.1..1, C11/C22/C23,
 #: nu=0/0.25/0.5] [-].
 KALKER_TABLE_E3 = np.array([_TABLE_A_LT_B, _TABLE_A_GT_B], dtype=float)
+
+# C33 column, same layout (case, row, nu) -- [U], see the module docstring.
+_C33_A_LT_B = (
+    (6.42, 8.28, 11.7), (3.46, 4.27, 5.66), (2.49, 2.96, 3.72), (2.02, 2.32, 2.77),
+    (1.74, 1.93, 2.22), (1.56, 1.68, 1.86), (1.43, 1.50, 1.60), (1.34, 1.37, 1.42),
+    (1.27, 1.27, 1.27), (1.21, 1.19, 1.16),
+)
+_C33_A_GT_B = (  # b/a = 0.1 ... 1.0
+    (0.795, 0.526, 0.228), (0.828, 0.601, 0.341), (0.868, 0.674, 0.446), (0.912, 0.747, 0.549),
+    (0.958, 0.819, 0.650), (1.01, 0.892, 0.751), (1.05, 0.965, 0.852), (1.10, 1.04, 0.954),
+    (1.16, 1.11, 1.06), (1.21, 1.19, 1.16),
+)
+#: C33 of Kalker's table, shape (2, 10, 3), NOT verified against the primary source [-].
+KALKER_C33_UNVERIFIED = np.array([_C33_A_LT_B, _C33_A_GT_B], dtype=float)
 
 #: Below this g the asymptotes are used. REFERENCES 3.1 (and its nu = 0.28 row) use the table at
 #: g = 0.1 itself; CONTACT's source switches at 0.101, which differs only for 0.1 <= g < 0.101.
@@ -188,6 +207,43 @@ def _kalker_many(axis_ratio, poisson_ratio, table, out):
         out[0, i] = c[0]
         out[1, i] = c[1]
         out[2, i] = c[2]
+
+
+def kalker_c33_unverified(axis_ratio, poisson_ratio):
+    """Kalker's spin coefficient C33, same interpolation as C11..C23 (table range only).
+
+    The values are the C33 column of Kalker's table as reproduced in the literature and have not
+    been checked against Kalker's own document (see the module docstring). Outside
+    0.1 <= a/b <= 10 the nearest table row is used (no asymptote is implemented).
+
+    Parameters
+    ----------
+    axis_ratio : float or array_like
+        ``a/b`` [-].
+    poisson_ratio : float or array_like
+        Poisson's ratio, 0 <= nu <= 0.5 [-].
+
+    Returns
+    -------
+    ndarray
+        C33 [-].
+    """
+    ratio, nu = np.broadcast_arrays(
+        np.asarray(axis_ratio, dtype=float), np.asarray(poisson_ratio, dtype=float)
+    )
+    case = (ratio > 1.0).astype(int)
+    g = np.clip(np.where(ratio > 1.0, 1.0 / ratio, ratio), 0.1, 1.0)
+    position = 10.0 * g - 1.0
+    row = np.clip(position.astype(int), 0, 8)
+    weight = position - row
+    table = KALKER_C33_UNVERIFIED
+    columns = (1.0 - weight)[..., None] * table[case, row] + weight[..., None] * table[
+        case, row + 1
+    ]
+    w0 = (nu - 0.25) * (nu - 0.5) * 8.0
+    w1 = -(nu - 0.5) * nu * 16.0
+    w2 = nu * (nu - 0.25) * 8.0
+    return 1.0 / (w0 / columns[..., 0] + w1 / columns[..., 1] + w2 / columns[..., 2])
 
 
 def creep_coefficients(semi_axis_x, semi_axis_y, shear_modulus, poisson_ratio):

@@ -13,6 +13,7 @@ from bogie_cli.contact.kalker import (
     KALKER_TABLE_E3,
     creep_coefficients,
     fastsim_flexibilities,
+    kalker_c33_unverified,
     kalker_coefficients,
     kalker_coefficients_nb,
     linear_creep_forces,
@@ -150,3 +151,24 @@ def test_linear_forces_eurosprinter():
     fx, fy, mz = linear_creep_forces(6.304 * MM, 12.61 * MM, 1e-5, 0.0, 0.0, G, 0.28)
     assert float(fx) == pytest.approx(-243.4, rel=1e-3)  # opposes the creepage (CONTACT sign)
     assert float(fy) == 0.0 and float(mz) == 0.0
+
+
+@pytest.mark.parametrize("ratio,a,b", [("0.5", 4.949747468, 9.899494937), ("1.0", 7.0, 7.0),
+                                       ("2.0", 9.899494937, 4.949747468)])
+def test_c33_corroborated_by_contact_exact_spin_moment(ratio, a, b):
+    # The C33 column is [U] (literature copy of Kalker's table, primary not checked); here it is
+    # compared with CONTACT's exact theory (tests/data/contact, [V] program) at the smallest
+    # spin, phi = 1e-5 1/mm, where Mz ~ -G (ab)^2 C33 phi. 4 %: CONTACT's exact results exceed
+    # linear theory by up to 2.4 % at this discretisation (README accuracy notes) and a few
+    # elements already slip; observed 0.4 / 0.1 / 3.2 %.
+    import csv
+    from pathlib import Path
+
+    path = Path(__file__).resolve().parents[1] / "data" / "contact" / f"creep_curves_ab{ratio}.csv"
+    with open(path) as handle:
+        row = next(r for r in csv.DictReader(line for line in handle if not line.startswith("#"))
+                   if r["series"] == "spin" and r["method"] == "contact_exact")
+    phi = float(row["phi_per_mm"]) / MM
+    c33 = kalker_c33_unverified(a / b, 0.28)
+    _, _, mz = linear_creep_forces(a * MM, b * MM, 0.0, 0.0, phi, G, 0.28, c33)
+    assert float(mz) == pytest.approx(float(row["mz_Nmm"]) * MM, rel=0.04)
