@@ -1,0 +1,46 @@
+"""``bogie wear RESULT.h5``: the ECF-A wear post-processor (thesis Sect. 3.3.4, Fig. 6)."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import typer
+
+
+def register(app: typer.Typer) -> None:
+    """Add the ``wear`` command."""
+
+    @app.command("wear")
+    def wear(
+        result: Path = typer.Argument(..., help="Simulation result file (amended atomically)."),
+        friction: float = typer.Option(0.3, "--friction", help="Coefficient of friction [-]."),
+        wear_coefficient: float = typer.Option(
+            1.0e-4, "--wear-coefficient", help="Archard wear coefficient k [-]."),
+        hardness: float = typer.Option(2.6e9, "--hardness", help="Hardness H [Pa]."),
+        grid: tuple[int, int] = typer.Option((20, 20), "--grid",
+                                             help="FASTSIM discretisation NX NY [-]."),
+        wheel_profile: Path | None = typer.Option(None, "--wheel-profile",
+                                                  help="Wheel profile file (.prw or y z mm)."),
+        rail_profile: Path | None = typer.Option(None, "--rail-profile",
+                                                 help="Rail profile file (.prr or y z mm)."),
+        inclination: str | None = typer.Option(
+            None, "--inclination", help="Rail inclination: 1:40, 1:20 or none (canted file)."),
+        normal_force: str = typer.Option(
+            "hertz", "--normal-force", help="hertz (from the penetration) or stored."),
+    ) -> None:
+        """Contact search, Hertz, FASTSIM and wear indices at every stored sample."""
+        import time as _time
+
+        from bogie_cli.contact.wear_pipeline import WearSettings
+        from bogie_cli.io.wear_results import postprocess_wear_file
+
+        settings = WearSettings(friction=friction, wear_coefficient=wear_coefficient,
+                                hardness=hardness, grid=tuple(grid))
+        start = _time.perf_counter()
+        out = postprocess_wear_file(result, wheel_profile, rail_profile, inclination, settings,
+                                    normal_force)
+        elapsed = _time.perf_counter() - start
+        typer.echo(f"wear post-processor: {out.contact_solutions} wheel contact searches "
+                   f"({out.newton_solves} Newton solves) in {elapsed:.2f} s")
+        for name, (value, units, _) in out.metrics.items():
+            typer.echo(f"  wear_ecfa.{name} = {value:.6g} {units}")

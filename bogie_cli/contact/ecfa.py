@@ -1,0 +1,1144 @@
+"""Three-dimensional wheel/rail contact search by the ECF-A method (thesis Sect. 3.3.3, Fig. 6).
+
+Elastic contact formulation with algebraic equations (Shabana et al., cited as [31, 36] in the
+thesis). The rail surface is parameterised by ``(s1r, s2r)`` (longitudinal arc length and lateral
+profile coordinate, profile height ``f(s2r)``; thesis Eq. 17-18), the wheel surface by
+``(s1w, s2w)`` (lateral profile coordinate and angle about the axle, profile radius
+``g(s1w)``; thesis Eq. 19-20). The wheelset pose is ``q = [s y z psi phi theta]`` (thesis Eq. 25)
+with the rotation matrix of thesis Eq. 21 (yaw psi about z, then roll phi about x, then pitch
+theta about y: ``A = Rz(psi) Rx(phi) Ry(theta)``). The four equations of thesis Eq. 22,
+
+    t1r . r_wr = 0,   t2r . r_wr = 0,   t1w . n_r = 0,   t2w . n_r = 0,
+
+are solved by Newton-Raphson with the analytic Jacobian, from the previous solution (Fig. 6),
+and the penetration ``delta = r_wr . n_r`` (thesis Eq. 23; here reported as
+``penetration = -delta``, positive in contact) decides whether the pair is in contact.
+
+Conventions (docs/CONVENTIONS.md): track frame x forward, y left, z up. Every wheel is solved in
+a *side frame*: the left wheel in the track frame itself, the right wheel in the track frame
+mirrored in y (y -> -y, so yaw and roll change sign). In the side frame the wheel's profile
+coordinate ``s1w`` and the rail's ``s2r`` both increase *outwards* (away from the track centre),
+the wheel profile function is the radius ``g(s1w)`` [m] and the rail profile function the height
+``f(s2r)`` [m] above the rail's reference point. Profiles are cubic splines given by knots and
+``scipy.interpolate.CubicSpline(...).c`` coefficients, evaluated here in numba.
+
+Robustness: damped Newton (step limits and backtracking), a coarse scan of the vertical gap over
+the wheel profile to re-seed when Newton fails or jumps, and a second search seeded in the flange
+region so that two-point (tread + flange) contact is found.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+from numba import njit
+from scipy.interpolate import CubicSpline
+
+from bogie_cli.errors import ProfileError
+
+__all__ = [
+    "ProfileSpline",
+    "TrackGeometry",
+    "ContactSearchSettings",
+    "MAX_CONTACTS",
+    "spline_eval_nb",
+    "rotation_matrix_nb",
+    "residual_jacobian_nb",
+    "newton_contact_nb",
+    "scan_seeds_nb",
+    "wheel_contacts_nb",
+    "contact_frame_nb",
+    "search_wheelset_history",
+    "rigid_contact_pose",
+    "side_pose",
+    "contact_setup",
+    "single_contacts",
+]
+
+#: Contacts kept per wheel (tread and flange; thesis Sect. 3.3.3 allows several candidates).
+MAX_CONTACTS = 2
+#: Number of unknowns ``s = [s1r, s2r, s1w, s2w]`` of thesis Eq. 22.
+N_UNKNOWNS = 4
+#: Length of one stored solution record (see :func:`wheel_contacts_nb`).
+RECORD = 18
+
+
+@dataclass(frozen=True)
+class ProfileSpline:
+    """A profile as a cubic spline ``h(x)`` in the side frame.
+
+    Attributes
+    ----------
+    knots : ndarray, shape (n,)
+        Strictly increasing lateral coordinates, outward positive [m].
+    coefficients : ndarray, shape (4, n-1)
+        ``CubicSpline.c`` (power basis per interval, highest power first) [m^(1-p)].
+    """
+
+    knots: np.ndarray
+    coefficients: np.ndarray
+
+    @classmethod
+    def from_points(cls, lateral, height, name: str = "profile") -> ProfileSpline:
+        """Interpolating cubic spline through profile points.
+
+        Parameters
+        ----------
+        lateral : array_like
+            Lateral coordinates, outward positive; sorted here, near-duplicates dropped [m].
+        height : array_like
+            Profile function at those points (wheel: radius; rail: height, up positive) [m].
+        name : str
+            Name used in error messages.
+        """
+        x = np.asarray(lateral, dtype=float)
+        h = np.asarray(height, dtype=float)
+        if x.ndim != 1 or x.shape != h.shape or x.size < 4:
+            raise ProfileError(f"{name}: expected at least 4 (lateral, height) points.")
+        if not (np.all(np.isfinite(x)) and np.all(np.isfinite(h))):
+            raise ProfileError(f"{name}: profile points must be finite numbers.")
+        order = np.argsort(x, kind="stable")
+        x, h = x[order], h[order]
+        # Points closer than 1 micrometre laterally make the spline ill-conditioned (near-vertical
+        # parts of measured profiles); keep the first of each cluster.
+        keep = np.concatenate(([True], np.diff(x) > 1.0e-6))
+        x, h = x[keep], h[keep]
+        if x.size < 4:
+            raise ProfileError(f"{name}: fewer than 4 distinct lateral coordinates.")
+        spline = CubicSpline(x, h, bc_type="natural")
+        return cls(np.ascontiguousarray(x), np.ascontiguousarray(spline.c))
+
+    def __call__(self, lateral, derivative: int = 0) -> np.ndarray:
+        """Evaluate the spline (or its first/second derivative) at ``lateral`` [m]."""
+        x = np.atleast_1d(np.asarray(lateral, dtype=float))
+        out = np.empty((x.size, 3))
+        for i in range(x.size):
+            out[i] = spline_eval_nb(self.knots, self.coefficients, x[i])
+        return out[:, derivative].reshape(np.shape(lateral))
+
+
+@dataclass(frozen=True)
+class TrackGeometry:
+    """Where the wheels and rails sit, in the side frame of each wheel.
+
+    Attributes
+    ----------
+    wheel_offset : float
+        Lateral distance ``L`` from the wheelset centre to the wheel profile origin (tape circle)
+        (thesis Eq. 20) [m].
+    rail_lateral : float
+        Lateral position of the rail profile origin from the track centre at nominal gauge [m].
+    rail_vertical : float
+        Height of the rail profile origin relative to the wheelset centre's nominal height, so
+        that a centred wheelset at z = 0 touches both rails with zero penetration [m].
+    rail_inclination : float
+        Inward rotation of the rail profile (e.g. 0.025 for 1:40; 0 for a profile already
+        canted) [rad].
+    nominal_rolling_radius : float
+        Wheel radius at the tape circle ``r0`` (``g(0)``) [m].
+    """
+
+    wheel_offset: float
+    rail_lateral: float
+    rail_vertical: float
+    rail_inclination: float
+    nominal_rolling_radius: float
+
+
+@dataclass(frozen=True)
+class ContactSearchSettings:
+    """Numerical settings of the search (defaults suit profiles in metres).
+
+    Attributes
+    ----------
+    tolerance : float
+        Newton convergence on the step size in s [m] (angles scaled by r0) [m].
+    max_iterations : int
+        Newton iterations before declaring failure [-].
+    jump_distance : float
+        A converged solution farther than this from its seed on the wheel profile counts as a
+        jump and triggers a re-seeding scan [m].
+    distinct_distance : float
+        Two solutions closer than this on the wheel profile are the same contact [m].
+    scan_step : float
+        Spacing of the coarse re-seeding scan over the wheel profile [m].
+    flange_slope : float
+        Slope ``tan(delta)`` at which the flange seed is placed on both profiles [-].
+    min_lateral_curvature : float
+        Floor of the lateral Hertz curvature sum B for nearly conformal contact [1/m].
+    """
+
+    tolerance: float = 1.0e-11
+    max_iterations: int = 25
+    jump_distance: float = 3.0e-3
+    distinct_distance: float = 1.0e-3
+    scan_step: float = 0.5e-3
+    flange_slope: float = 1.2
+    min_lateral_curvature: float = 0.05
+
+
+# ---------------------------------------------------------------------------------------------
+# numba kernels
+# ---------------------------------------------------------------------------------------------
+
+
+@njit(cache=True)
+def spline_eval_nb(knots, coefficients, x):
+    """Value, first and second derivative of a cubic spline at ``x``.
+
+    Beyond the end knots the end polynomials are continued (the caller checks the range).
+
+    Parameters
+    ----------
+    knots : ndarray, shape (n,)
+        Strictly increasing breakpoints [m].
+    coefficients : ndarray, shape (4, n-1)
+        ``CubicSpline.c`` [m^(1-p)].
+    x : float
+        Evaluation point [m].
+
+    Returns
+    -------
+    tuple of float
+        ``(h, dh/dx, d2h/dx2)`` [m], [-], [1/m].
+    """
+    n = knots.size
+    if x <= knots[0]:
+        i = 0
+    elif x >= knots[n - 1]:
+        i = n - 2
+    else:
+        lo = 0
+        hi = n - 1
+        while hi - lo > 1:
+            mid = (lo + hi) // 2
+            if knots[mid] <= x:
+                lo = mid
+            else:
+                hi = mid
+        i = lo
+    dx = x - knots[i]
+    c0 = coefficients[0, i]
+    c1 = coefficients[1, i]
+    c2 = coefficients[2, i]
+    c3 = coefficients[3, i]
+    h = ((c0 * dx + c1) * dx + c2) * dx + c3
+    d1 = (3.0 * c0 * dx + 2.0 * c1) * dx + c2
+    d2 = 6.0 * c0 * dx + 2.0 * c1
+    return h, d1, d2
+
+
+@njit(cache=True)
+def rotation_matrix_nb(yaw, roll, pitch):
+    """Rotation matrix of thesis Eq. 21, ``A = Rz(yaw) Rx(roll) Ry(pitch)``.
+
+    Parameters
+    ----------
+    yaw : float
+        Yaw angle psi about z [rad].
+    roll : float
+        Roll angle phi about x [rad].
+    pitch : float
+        Pitch angle theta about y [rad].
+
+    Returns
+    -------
+    ndarray, shape (3, 3)
+        Body-to-track rotation [-].
+    """
+    cs = math.cos(yaw)
+    ss = math.sin(yaw)
+    cf = math.cos(roll)
+    sf = math.sin(roll)
+    ct = math.cos(pitch)
+    st = math.sin(pitch)
+    a = np.empty((3, 3))
+    a[0, 0] = cs * ct - ss * sf * st
+    a[0, 1] = -ss * cf
+    a[0, 2] = cs * st + ss * sf * ct
+    a[1, 0] = ss * ct + cs * sf * st
+    a[1, 1] = cs * cf
+    a[1, 2] = ss * st - cs * sf * ct
+    a[2, 0] = -cf * st
+    a[2, 1] = sf
+    a[2, 2] = cf * ct
+    return a
+
+
+@njit(cache=True)
+def _matvec(a, x0, x1, x2, out):
+    for i in range(3):
+        out[i] = a[i, 0] * x0 + a[i, 1] * x1 + a[i, 2] * x2
+
+
+@njit(cache=True)
+def _dot(a, b):
+    return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
+
+
+@njit(cache=True)
+def residual_jacobian_nb(s, centre, rot, wheel_offset, rail_y, rail_z, inclination,
+                         wheel_knots, wheel_coef, rail_knots, rail_coef, residual, jacobian):
+    """Residual of thesis Eq. 22 and its analytic Jacobian in the side frame.
+
+    Parameters
+    ----------
+    s : ndarray, shape (4,)
+        Surface parameters ``[s1r, s2r, s1w, s2w]`` [m, m, m, rad].
+    centre : ndarray, shape (3,)
+        Wheelset centre ``R^w`` in the side frame [m].
+    rot : ndarray, shape (3, 3)
+        Rotation ``A^w`` of thesis Eq. 21 in the side frame [-].
+    wheel_offset : float
+        ``L`` of thesis Eq. 20 [m].
+    rail_y, rail_z : float
+        Rail profile origin in the side frame [m].
+    inclination : float
+        Inward rail inclination [rad].
+    wheel_knots, wheel_coef, rail_knots, rail_coef : ndarray
+        Profile splines (see :class:`ProfileSpline`) [m].
+    residual : ndarray, shape (4,)
+        Output: the four equations [m, m, -, m].
+    jacobian : ndarray, shape (4, 4)
+        Output: d residual / d s.
+
+    Returns
+    -------
+    float
+        ``delta = r_wr . n_r`` of thesis Eq. 23 with the unit rail normal (< 0 in contact) [m].
+    """
+    ca = math.cos(inclination)
+    sa = math.sin(inclination)
+    u = s[1]
+    f, fp, fpp = spline_eval_nb(rail_knots, rail_coef, u)
+    w = s[2]
+    g, gp, gpp = spline_eval_nb(wheel_knots, wheel_coef, w)
+    sb = math.sin(s[3])
+    cb = math.cos(s[3])
+    # Rail (thesis Eq. 17-18): r_r = [s1r, rail_y, rail_z] + Rx(alpha) [0, u, f(u)].
+    rr1 = rail_y + ca * u - sa * f
+    rr2 = rail_z + sa * u + ca * f
+    t2r = np.empty(3)
+    t2r[0] = 0.0
+    t2r[1] = ca - sa * fp
+    t2r[2] = sa + ca * fp
+    dt2r1 = -sa * fpp
+    dt2r2 = ca * fpp
+    nr = np.empty(3)  # unnormalised outward normal t1r x t2r
+    nr[0] = 0.0
+    nr[1] = -ca * fp - sa
+    nr[2] = -sa * fp + ca
+    dnr = np.empty(3)
+    dnr[0] = 0.0
+    dnr[1] = -ca * fpp
+    dnr[2] = -sa * fpp
+    # Wheel (thesis Eq. 19-20): r_w = R + A [g sin b, L + w, -g cos b].
+    rw = np.empty(3)
+    _matvec(rot, g * sb, wheel_offset + w, -g * cb, rw)
+    for i in range(3):
+        rw[i] += centre[i]
+    t1w = np.empty(3)
+    _matvec(rot, gp * sb, 1.0, -gp * cb, t1w)
+    t2w = np.empty(3)
+    _matvec(rot, g * cb, 0.0, g * sb, t2w)
+    d11 = np.empty(3)
+    _matvec(rot, gpp * sb, 0.0, -gpp * cb, d11)
+    d12 = np.empty(3)
+    _matvec(rot, gp * cb, 0.0, gp * sb, d12)
+    d22 = np.empty(3)
+    _matvec(rot, -g * sb, 0.0, g * cb, d22)
+    d = np.empty(3)
+    d[0] = rw[0] - s[0]
+    d[1] = rw[1] - rr1
+    d[2] = rw[2] - rr2
+    residual[0] = d[0]
+    residual[1] = t2r[1] * d[1] + t2r[2] * d[2]
+    residual[2] = _dot(t1w, nr)
+    residual[3] = _dot(t2w, nr)
+    # d r_r / d s1r = x, d r_r / d s2r = t2r, d r_w / d s1w = t1w, d r_w / d s2w = t2w.
+    jacobian[0, 0] = -1.0
+    jacobian[0, 1] = 0.0
+    jacobian[0, 2] = t1w[0]
+    jacobian[0, 3] = t2w[0]
+    jacobian[1, 0] = 0.0
+    jacobian[1, 1] = dt2r1 * d[1] + dt2r2 * d[2] - (t2r[1] * t2r[1] + t2r[2] * t2r[2])
+    jacobian[1, 2] = _dot(t2r, t1w)
+    jacobian[1, 3] = _dot(t2r, t2w)
+    jacobian[2, 0] = 0.0
+    jacobian[2, 1] = _dot(t1w, dnr)
+    jacobian[2, 2] = _dot(d11, nr)
+    jacobian[2, 3] = _dot(d12, nr)
+    jacobian[3, 0] = 0.0
+    jacobian[3, 1] = _dot(t2w, dnr)
+    jacobian[3, 2] = _dot(d12, nr)
+    jacobian[3, 3] = _dot(d22, nr)
+    norm = math.sqrt(nr[1] * nr[1] + nr[2] * nr[2])
+    return (d[1] * nr[1] + d[2] * nr[2]) / norm
+
+
+@njit(cache=True)
+def _solve4(a, b, x):
+    """Solve the 4x4 system a x = b by Gaussian elimination with partial pivoting.
+
+    Returns False when the matrix is numerically singular. ``a`` and ``b`` are overwritten.
+    """
+    n = 4
+    for k in range(n):
+        p = k
+        big = abs(a[k, k])
+        for i in range(k + 1, n):
+            if abs(a[i, k]) > big:
+                big = abs(a[i, k])
+                p = i
+        if big < 1.0e-300:
+            return False
+        if p != k:
+            for j in range(n):
+                tmp = a[k, j]
+                a[k, j] = a[p, j]
+                a[p, j] = tmp
+            tmp = b[k]
+            b[k] = b[p]
+            b[p] = tmp
+        for i in range(k + 1, n):
+            m = a[i, k] / a[k, k]
+            for j in range(k, n):
+                a[i, j] -= m * a[k, j]
+            b[i] -= m * b[k]
+    for k in range(n - 1, -1, -1):
+        acc = b[k]
+        for j in range(k + 1, n):
+            acc -= a[k, j] * x[j]
+        x[k] = acc / a[k, k]
+        if not math.isfinite(x[k]):
+            return False
+    return True
+
+
+@njit(cache=True)
+def _residual_norm(r, scale):
+    # Equations 0, 1 are distances [m]; 2 is dimensionless, 3 scales with the radius.
+    return math.sqrt(r[0] * r[0] + r[1] * r[1] + (r[2] * scale) ** 2 + r[3] * r[3])
+
+
+@njit(cache=True)
+def newton_contact_nb(s, centre, rot, wheel_offset, rail_y, rail_z, inclination,
+                      wheel_knots, wheel_coef, rail_knots, rail_coef, tolerance, max_iterations):
+    """Damped Newton-Raphson solution of thesis Eq. 22 from the guess ``s`` (updated in place).
+
+    Steps are limited (2 mm on the profiles, 0.05 rad in angle) and halved while the residual
+    grows (backtracking), which keeps the iteration on the branch of the seed.
+
+    Parameters
+    ----------
+    s : ndarray, shape (4,)
+        Initial guess, overwritten with the solution [m, m, m, rad].
+    centre, rot, wheel_offset, rail_y, rail_z, inclination, wheel_knots, wheel_coef, \
+rail_knots, rail_coef
+        As in :func:`residual_jacobian_nb`.
+    tolerance : float
+        Convergence threshold on the scaled step [m].
+    max_iterations : int
+        Iteration limit [-].
+
+    Returns
+    -------
+    converged : bool
+        True when the step and residual fell below the tolerance inside both profiles' ranges.
+    delta : float
+        ``r_wr . n_r`` at the solution (thesis Eq. 23; < 0 in contact) [m].
+    iterations : int
+        Newton iterations used [-].
+    """
+    r = np.empty(4)
+    jac = np.empty((4, 4))
+    step = np.empty(4)
+    trial = np.empty(4)
+    r_try = np.empty(4)
+    jac_try = np.empty((4, 4))
+    scale = 0.5  # typical wheel radius: makes equation 2 comparable to metres
+    delta = residual_jacobian_nb(s, centre, rot, wheel_offset, rail_y, rail_z, inclination,
+                                 wheel_knots, wheel_coef, rail_knots, rail_coef, r, jac)
+    norm = _residual_norm(r, scale)
+    converged = False
+    iterations = 0
+    for _ in range(max_iterations):
+        iterations += 1
+        rhs = np.empty(4)
+        for i in range(4):
+            rhs[i] = -r[i]
+        if not _solve4(jac, rhs, step):
+            break
+        # Step limits: 2 mm along the profiles, 0.05 rad in wheel angle, 5 mm along the rail.
+        lim = 1.0
+        if abs(step[1]) * lim > 2.0e-3:
+            lim = 2.0e-3 / abs(step[1])
+        if abs(step[2]) * lim > 2.0e-3:
+            lim = 2.0e-3 / abs(step[2])
+        if abs(step[3]) * lim > 0.05:
+            lim = 0.05 / abs(step[3])
+        if abs(step[0]) * lim > 5.0e-3:
+            lim = 5.0e-3 / abs(step[0])
+        accepted = False
+        for _ in range(8):
+            for i in range(4):
+                trial[i] = s[i] + lim * step[i]
+            d_try = residual_jacobian_nb(trial, centre, rot, wheel_offset, rail_y, rail_z,
+                                         inclination, wheel_knots, wheel_coef, rail_knots,
+                                         rail_coef, r_try, jac_try)
+            n_try = _residual_norm(r_try, scale)
+            if n_try <= norm * (1.0 - 1.0e-4 * lim) or n_try < 1.0e-14:
+                accepted = True
+                break
+            lim *= 0.5
+        if not accepted:
+            # No descent along the Newton direction: accept the tiny step only if already
+            # converged in the step sense, else give up (caller re-seeds).
+            size = math.sqrt(step[0] ** 2 + step[1] ** 2 + step[2] ** 2 + (scale * step[3]) ** 2)
+            if size < 1.0e3 * tolerance:
+                converged = True
+            break
+        for i in range(4):
+            s[i] = trial[i]
+            r[i] = r_try[i]
+            for j in range(4):
+                jac[i, j] = jac_try[i, j]
+        delta = d_try
+        norm = n_try
+        size = lim * math.sqrt(step[0] ** 2 + step[1] ** 2 + step[2] ** 2
+                               + (scale * step[3]) ** 2)
+        if size < tolerance:
+            converged = True
+            break
+    if converged:
+        nw = wheel_knots.size
+        nrl = rail_knots.size
+        if (s[2] < wheel_knots[0] or s[2] > wheel_knots[nw - 1] or s[1] < rail_knots[0]
+                or s[1] > rail_knots[nrl - 1] or abs(s[3]) > 0.5):
+            converged = False
+    return converged, delta, iterations
+
+
+@njit(cache=True)
+def _station_gap_nb(centre, rot, wheel_offset, rail_y, rail_z, inclination, wheel_knots,
+                    wheel_coef, rail_knots, rail_coef, w, beta):
+    """Vertical gap between the wheel circle point (w, beta) and the rail surface below it.
+
+    Returns ``(gap [m], x [m], s2r [m])``; the gap is 1e9 when the point is off the rail.
+    """
+    ca = math.cos(inclination)
+    sa = math.sin(inclination)
+    g, _, _ = spline_eval_nb(wheel_knots, wheel_coef, w)
+    sb = math.sin(beta)
+    cb = math.cos(beta)
+    px = centre[0] + rot[0, 0] * g * sb + rot[0, 1] * (wheel_offset + w) - rot[0, 2] * g * cb
+    py = centre[1] + rot[1, 0] * g * sb + rot[1, 1] * (wheel_offset + w) - rot[1, 2] * g * cb
+    pz = centre[2] + rot[2, 0] * g * sb + rot[2, 1] * (wheel_offset + w) - rot[2, 2] * g * cb
+    # Rail coordinate below the point: rail_y + ca u - sa f(u) = y, by fixed point.
+    u = (py - rail_y) / ca
+    for _ in range(3):
+        f, _, _ = spline_eval_nb(rail_knots, rail_coef, u)
+        u = (py - rail_y + sa * f) / ca
+    f, _, _ = spline_eval_nb(rail_knots, rail_coef, u)
+    if u < rail_knots[0] or u > rail_knots[rail_knots.size - 1]:
+        return 1.0e9, px, u
+    return pz - (rail_z + sa * u + ca * f), px, u
+
+
+@njit(cache=True)
+def scan_seeds_nb(centre, rot, wheel_offset, rail_y, rail_z, inclination, wheel_knots,
+                  wheel_coef, rail_knots, rail_coef, step, seeds):
+    """Coarse 2-D scan of the gap to re-seed Newton (lowest wheel point per profile station).
+
+    For wheel stations ``s1w`` every ``step``, the lowest point of that wheel circle (the angle
+    ``s2w`` minimising z) is put above the rail and the vertical gap to the rail surface is
+    evaluated; the deepest local minima of the gap become seeds.
+
+    Parameters
+    ----------
+    centre, rot, wheel_offset, rail_y, rail_z, inclination, wheel_knots, wheel_coef, \
+rail_knots, rail_coef
+        As in :func:`residual_jacobian_nb`.
+    step : float
+        Station spacing on the wheel profile [m].
+    seeds : ndarray, shape (k, 4)
+        Output: up to k seeds ``[s1r, s2r, s1w, s2w]``, deepest first.
+
+    Returns
+    -------
+    int
+        Number of seeds written.
+    """
+    nw = wheel_knots.size
+    w0 = wheel_knots[0]
+    w1 = wheel_knots[nw - 1]
+    nst = int((w1 - w0) / step) + 1
+    if nst < 3:
+        nst = 3
+    h = (w1 - w0) / (nst - 1)
+    beta = math.atan2(-rot[2, 0], rot[2, 2])  # lowest point of a wheel circle
+    gap = np.empty(nst)
+    xs = np.empty(nst)
+    us = np.empty(nst)
+    for j in range(nst):
+        gap[j], xs[j], us[j] = _station_gap_nb(centre, rot, wheel_offset, rail_y, rail_z,
+                                               inclination, wheel_knots, wheel_coef,
+                                               rail_knots, rail_coef, w0 + j * h, beta)
+    k = seeds.shape[0]
+    count = 0
+    used = np.zeros(nst, dtype=np.bool_)
+    for _ in range(k):
+        best = -1
+        best_gap = 1.0e8
+        for j in range(nst):
+            if used[j] or gap[j] >= best_gap:
+                continue
+            left = gap[j - 1] if j > 0 else 1.0e9
+            right = gap[j + 1] if j < nst - 1 else 1.0e9
+            if gap[j] <= left and gap[j] <= right:
+                best = j
+                best_gap = gap[j]
+        if best < 0:
+            break
+        # Exclude the neighbourhood of this minimum (2 mm) before looking for the next.
+        span = int(2.0e-3 / h) + 1
+        for j in range(max(0, best - span), min(nst, best + span + 1)):
+            used[j] = True
+        seeds[count, 0] = xs[best]
+        seeds[count, 1] = us[best]
+        seeds[count, 2] = w0 + best * h
+        seeds[count, 3] = beta
+        count += 1
+    return count
+
+
+@njit(cache=True)
+def contact_frame_nb(s, centre, rot, wheel_offset, rail_y, rail_z, inclination,
+                     wheel_knots, wheel_coef, rail_knots, rail_coef, min_lateral_curvature,
+                     record):
+    """Contact point, rail frame, rolling radius, contact angle and Hertz curvatures.
+
+    Everything is in the side frame (the caller mirrors the right wheel back).
+
+    Parameters
+    ----------
+    s : ndarray, shape (4,)
+        Converged surface parameters [m, m, m, rad].
+    centre, rot, wheel_offset, rail_y, rail_z, inclination, wheel_knots, wheel_coef, \
+rail_knots, rail_coef
+        As in :func:`residual_jacobian_nb`.
+    min_lateral_curvature : float
+        Floor of the lateral curvature sum for conformal contact [1/m].
+    record : ndarray, shape (18,)
+        Output: ``[s1r, s2r, s1w, s2w, penetration, px, py, pz, nx, ny, nz, rolling_radius,
+        wheel_lateral, contact_angle, curvature_x, curvature_y, rail_lateral, valid]`` with the
+        point on the rail surface [m], the unit outward rail normal, ``g(s1w)`` [m], the
+        wheel-frame lateral position ``L + s1w`` [m], the contact angle [rad] (positive when
+        the normal leans towards the track centre), the curvature sums A, B [1/m] and the rail
+        profile coordinate [m].
+    """
+    r = np.empty(4)
+    jac = np.empty((4, 4))
+    delta = residual_jacobian_nb(s, centre, rot, wheel_offset, rail_y, rail_z, inclination,
+                                 wheel_knots, wheel_coef, rail_knots, rail_coef, r, jac)
+    ca = math.cos(inclination)
+    sa = math.sin(inclination)
+    u = s[1]
+    f, fp, fpp = spline_eval_nb(rail_knots, rail_coef, u)
+    g, gp, gpp = spline_eval_nb(wheel_knots, wheel_coef, s[2])
+    ny = -ca * fp - sa
+    nz = -sa * fp + ca
+    norm = math.sqrt(ny * ny + nz * nz)
+    ny /= norm
+    nz /= norm
+    for i in range(4):
+        record[i] = s[i]
+    record[4] = -delta
+    record[5] = s[0]
+    record[6] = rail_y + ca * u - sa * f
+    record[7] = rail_z + sa * u + ca * f
+    record[8] = 0.0
+    record[9] = ny
+    record[10] = nz
+    record[11] = g
+    record[12] = wheel_offset + s[2]
+    record[13] = math.atan2(-ny, nz)
+    # Curvature sums (Hertz): rolling direction, wheel circle seen along the normal (Meusnier:
+    # cos(delta)/r), straight rail; lateral direction, convex profile curvatures of both bodies.
+    cos_contact = abs(nz)
+    curvature_x = cos_contact / g
+    kappa_rail = -fpp / (1.0 + fp * fp) ** 1.5
+    kappa_wheel = -gpp / (1.0 + gp * gp) ** 1.5
+    curvature_y = kappa_rail + kappa_wheel
+    if curvature_y < min_lateral_curvature:
+        curvature_y = min_lateral_curvature
+    record[14] = curvature_x
+    record[15] = curvature_y
+    record[16] = u
+    record[17] = 1.0
+
+
+@njit(cache=True)
+def wheel_contacts_nb(centre, rot, wheel_offset, rail_y, rail_z, inclination,
+                      wheel_knots, wheel_coef, rail_knots, rail_coef, tracked, tracked_valid,
+                      flange_seed, warm_start, tolerance, max_iterations, jump_distance,
+                      distinct_distance, scan_step, min_lateral_curvature, out):
+    """All contacts of one wheel at one instant (the per-sample step of thesis Fig. 6).
+
+    Two candidate solutions of thesis Eq. 22 are tracked over time, whether in contact or not:
+    the tread-side one (row 0) and the flange-region one (row 1, ``s1w`` inboard of the flange
+    seed's midpoint). Newton starts from their previous values (Fig. 6); the flange candidate
+    starts from the fixed flange seed until it has converged once. When the tread candidate
+    fails or jumps, a coarse scan re-seeds. Distinct converged solutions with penetration are
+    reported, deepest first (if none penetrates, the closest one is reported as not in
+    contact), then re-ordered so that the tread-side contact comes first.
+
+    Parameters
+    ----------
+    centre, rot, wheel_offset, rail_y, rail_z, inclination, wheel_knots, wheel_coef, \
+rail_knots, rail_coef
+        As in :func:`residual_jacobian_nb`.
+    tracked : ndarray, shape (2, 4)
+        Tracked candidates (in/out) [m, m, m, rad].
+    tracked_valid : ndarray of bool, shape (2,)
+        Whether each tracked candidate holds a converged solution (in/out).
+    flange_seed : ndarray, shape (4,)
+        Seed in the flange region ``[0, s2r, s1w, 0]`` [m, m, m, rad].
+    warm_start : bool
+        False: ignore the tracked candidates (cold start from the scan and the flange seed
+        every sample, the benchmark baseline).
+    tolerance, max_iterations, jump_distance, distinct_distance, scan_step, \
+min_lateral_curvature
+        See :class:`ContactSearchSettings`.
+    out : ndarray, shape (MAX_CONTACTS, 18)
+        Output records (see :func:`contact_frame_nb`); unused rows have ``valid = 0``.
+
+    Returns
+    -------
+    n_found : int
+        Records written [-].
+    n_newton : int
+        Newton solves performed [-].
+    """
+    cand = np.empty((8, 4))
+    cand_pen = np.empty(8)
+    n_cand = 0
+    n_newton = 0
+    s = np.empty(4)
+    split = 0.5 * flange_seed[2]  # s1w below this: flange region
+    beta0 = math.atan2(-rot[2, 0], rot[2, 2])
+    need_scan = True
+    # Tread-side candidate from its previous value.
+    if warm_start and tracked_valid[0]:
+        for i in range(4):
+            s[i] = tracked[0, i]
+        ok, delta, _ = newton_contact_nb(s, centre, rot, wheel_offset, rail_y, rail_z,
+                                         inclination, wheel_knots, wheel_coef, rail_knots,
+                                         rail_coef, tolerance, max_iterations)
+        n_newton += 1
+        if ok and abs(s[2] - tracked[0, 2]) <= jump_distance:
+            need_scan = False
+        if ok:
+            n_cand = _add_candidate(cand, cand_pen, n_cand, s, -delta, distinct_distance)
+    # Flange-region candidate from its previous value; else, only when the flange region is
+    # close to the rail (a cheap vertical-gap check over +-6 mm around the seed), from the
+    # deepest station there. Far from flange contact there may be no solution in that region.
+    run_flange = warm_start and tracked_valid[1]
+    if run_flange:
+        for i in range(4):
+            s[i] = tracked[1, i]
+    else:
+        best_gap = 1.0e9
+        for j in range(13):
+            w = flange_seed[2] + (j - 6) * 1.0e-3
+            gap, x, u = _station_gap_nb(centre, rot, wheel_offset, rail_y, rail_z, inclination,
+                                        wheel_knots, wheel_coef, rail_knots, rail_coef, w,
+                                        beta0)
+            if gap < best_gap:
+                best_gap = gap
+                s[0] = x
+                s[1] = u
+                s[2] = w
+                s[3] = beta0
+        run_flange = best_gap < 1.0e-3
+    tracked_valid[1] = False
+    if run_flange:
+        ok, delta, _ = newton_contact_nb(s, centre, rot, wheel_offset, rail_y, rail_z,
+                                         inclination, wheel_knots, wheel_coef, rail_knots,
+                                         rail_coef, tolerance, max_iterations)
+        n_newton += 1
+        if ok and s[2] < split:
+            tracked_valid[1] = True
+            for i in range(4):
+                tracked[1, i] = s[i]
+        if ok:
+            n_cand = _add_candidate(cand, cand_pen, n_cand, s, -delta, distinct_distance)
+    if need_scan:
+        seeds = np.empty((3, 4))
+        n_seeds = scan_seeds_nb(centre, rot, wheel_offset, rail_y, rail_z, inclination,
+                                wheel_knots, wheel_coef, rail_knots, rail_coef, scan_step,
+                                seeds)
+        for k in range(n_seeds):
+            for i in range(4):
+                s[i] = seeds[k, i]
+            ok, delta, _ = newton_contact_nb(s, centre, rot, wheel_offset, rail_y, rail_z,
+                                             inclination, wheel_knots, wheel_coef, rail_knots,
+                                             rail_coef, tolerance, max_iterations)
+            n_newton += 1
+            if ok:
+                n_cand = _add_candidate(cand, cand_pen, n_cand, s, -delta, distinct_distance)
+    # Tread candidate for the next sample: the deepest converged solution outside the flange
+    # region (or the deepest of all).
+    best = -1
+    for j in range(n_cand):
+        if cand[j, 2] >= split and (best < 0 or cand_pen[j] > cand_pen[best]):
+            best = j
+    if best < 0:
+        for j in range(n_cand):
+            if best < 0 or cand_pen[j] > cand_pen[best]:
+                best = j
+    tracked_valid[0] = best >= 0
+    if best >= 0:
+        for i in range(4):
+            tracked[0, i] = cand[best, i]
+    # Output: contacts with penetration first (deepest two), else the closest non-contact.
+    for k in range(out.shape[0]):
+        out[k, 17] = 0.0
+    chosen = np.zeros(8, dtype=np.bool_)
+    n_out = 0
+    for _ in range(out.shape[0]):
+        best = -1
+        for j in range(n_cand):
+            if chosen[j]:
+                continue
+            if best < 0 or cand_pen[j] > cand_pen[best]:
+                best = j
+        if best < 0:
+            break
+        if n_out > 0 and cand_pen[best] <= 0.0:
+            break  # a second solution only when it is a real contact
+        chosen[best] = True
+        for i in range(4):
+            s[i] = cand[best, i]
+        contact_frame_nb(s, centre, rot, wheel_offset, rail_y, rail_z, inclination,
+                         wheel_knots, wheel_coef, rail_knots, rail_coef,
+                         min_lateral_curvature, out[n_out])
+        n_out += 1
+    # Tread-side contact first (largest s1w) so that rows keep their meaning over time.
+    if n_out == 2 and out[1, 2] > out[0, 2]:
+        for i in range(out.shape[1]):
+            tmp = out[0, i]
+            out[0, i] = out[1, i]
+            out[1, i] = tmp
+    return n_out, n_newton
+
+
+@njit(cache=True)
+def _add_candidate(cand, cand_pen, n_cand, s, penetration, distinct_distance):
+    for j in range(n_cand):
+        if abs(cand[j, 2] - s[2]) < distinct_distance:
+            return n_cand
+    if n_cand >= cand.shape[0]:
+        return n_cand
+    for i in range(4):
+        cand[n_cand, i] = s[i]
+    cand_pen[n_cand] = penetration
+    return n_cand + 1
+
+
+@njit(cache=True)
+def search_history_nb(poses, rail_offsets, wheel_offset, inclination, wheel_knots, wheel_coef,
+                      rail_knots, rail_coef, flange_seed, warm_start, tolerance, max_iterations,
+                      jump_distance, distinct_distance, scan_step, min_lateral_curvature, out):
+    """Contact search over a time history of one wheelset, both wheels (thesis Fig. 6 loop).
+
+    Parameters
+    ----------
+    poses : ndarray, shape (n, 6)
+        Wheelset pose ``[x, y, z, yaw, roll, pitch]`` in the track frame [m, m, m, rad, rad,
+        rad].
+    rail_offsets : ndarray, shape (n, 2, 2)
+        Rail profile origin ``(lateral, vertical)`` of each side in its side frame [m].
+    wheel_offset, inclination, wheel_knots, wheel_coef, rail_knots, rail_coef, flange_seed, \
+warm_start, tolerance, max_iterations, jump_distance, distinct_distance, scan_step, \
+min_lateral_curvature
+        See :func:`wheel_contacts_nb`.
+    out : ndarray, shape (n, 2, MAX_CONTACTS, 18)
+        Output records in the side frame.
+
+    Returns
+    -------
+    int
+        Total Newton solves [-].
+    """
+    n = poses.shape[0]
+    tracked = np.zeros((2, 2, 4))
+    tracked_valid = np.zeros((2, 2), dtype=np.bool_)
+    centre = np.empty(3)
+    total = 0
+    for t in range(n):
+        for side in range(2):
+            sign = 1.0 if side == 0 else -1.0
+            centre[0] = poses[t, 0]
+            centre[1] = sign * poses[t, 1]
+            centre[2] = poses[t, 2]
+            rot = rotation_matrix_nb(sign * poses[t, 3], sign * poses[t, 4], poses[t, 5])
+            _, n_newton = wheel_contacts_nb(
+                centre, rot, wheel_offset, rail_offsets[t, side, 0], rail_offsets[t, side, 1],
+                inclination, wheel_knots, wheel_coef, rail_knots, rail_coef, tracked[side],
+                tracked_valid[side], flange_seed, warm_start, tolerance, max_iterations,
+                jump_distance, distinct_distance, scan_step, min_lateral_curvature,
+                out[t, side])
+            total += n_newton
+    return total
+
+# ---------------------------------------------------------------------------------------------
+# Python-level helpers
+# ---------------------------------------------------------------------------------------------
+
+
+def flange_seed(wheel: ProfileSpline, rail: ProfileSpline, slope: float = 1.2) -> np.ndarray:
+    """Seed in the flange region: the points of both profiles where the slope is ``slope``.
+
+    On the wheel (side frame) the flange flank has ``dg/ds1w = -slope`` inboard of the tape
+    circle; on the rail the gauge corner has ``df/ds2r = +slope`` inboard of the crown.
+
+    Parameters
+    ----------
+    wheel, rail : ProfileSpline
+        Profiles in the side frame [m].
+    slope : float
+        ``tan`` of the contact angle at which to seed [-].
+
+    Returns
+    -------
+    ndarray, shape (4,)
+        ``[0, s2r, s1w, 0]`` [m, m, m, rad].
+    """
+    w = np.linspace(wheel.knots[0], 0.0, 4000)
+    gp = wheel(w, 1)
+    # Outermost flank point with that slope (the flange root side of the flank).
+    idx = np.nonzero(gp <= -slope)[0]
+    s1w = w[idx[-1]] if idx.size else 0.5 * wheel.knots[0]
+    crown = float(rail.knots[np.argmax(rail(rail.knots))])
+    u = np.linspace(rail.knots[0], crown, 4000)
+    fp = rail(u, 1)
+    idx = np.nonzero(fp >= slope)[0]
+    s2r = u[idx[-1]] if idx.size else 0.5 * (rail.knots[0] + crown)
+    return np.array([0.0, s2r, s1w, 0.0])
+
+
+def side_pose(pose: np.ndarray, side: int) -> tuple[np.ndarray, np.ndarray]:
+    """Wheelset centre and rotation (thesis Eq. 21) in the side frame of wheel ``side``.
+
+    Parameters
+    ----------
+    pose : ndarray, shape (6,)
+        ``[x, y, z, yaw, roll, pitch]`` in the track frame [m, m, m, rad, rad, rad].
+    side : int
+        0 left, 1 right (mirrored in y) [-].
+    """
+    sign = 1.0 if side == 0 else -1.0
+    centre = np.array([pose[0], sign * pose[1], pose[2]])
+    rot = rotation_matrix_nb(sign * pose[3], sign * pose[4], pose[5])
+    return centre, rot
+
+
+def _settings_tuple(settings: ContactSearchSettings):
+    return (settings.tolerance, int(settings.max_iterations), settings.jump_distance,
+            settings.distinct_distance, settings.scan_step, settings.min_lateral_curvature)
+
+
+def search_wheelset_history(
+    poses: np.ndarray,
+    rail_offsets: np.ndarray,
+    wheel: ProfileSpline,
+    rail: ProfileSpline,
+    track: TrackGeometry,
+    settings: ContactSearchSettings | None = None,
+    warm_start: bool = True,
+) -> tuple[np.ndarray, int]:
+    """Run the ECF-A search over a time history of one wheelset (both wheels).
+
+    Parameters
+    ----------
+    poses : ndarray, shape (n, 6)
+        ``[x, y, z, yaw, roll, pitch]`` relative to the track frame [m, m, m, rad, rad, rad].
+    rail_offsets : ndarray, shape (n, 2, 2)
+        Rail profile origins ``(lateral, vertical)`` per side in the side frame, e.g. from
+        :func:`bogie_cli.contact.wear_pipeline.rail_offsets` [m].
+    wheel, rail : ProfileSpline
+        Profiles in the side frame [m].
+    track : TrackGeometry
+        Wheel offset and rail inclination (the rail origins come from ``rail_offsets``) [m].
+    settings : ContactSearchSettings, optional
+        Numerical settings.
+    warm_start : bool
+        Use the previous solution as the initial guess (thesis Fig. 6); False re-seeds every
+        sample from the scan (slower; the benchmark baseline).
+
+    Returns
+    -------
+    records : ndarray, shape (n, 2, MAX_CONTACTS, 18)
+        Contact records in the side frame (see :func:`contact_frame_nb`).
+    newton_solves : int
+        Newton solves performed [-].
+    """
+    settings = settings or ContactSearchSettings()
+    poses = np.ascontiguousarray(poses, dtype=float)
+    n = poses.shape[0]
+    out = np.zeros((n, 2, MAX_CONTACTS, RECORD))
+    seed = flange_seed(wheel, rail, settings.flange_slope)
+    total = search_history_nb(
+        poses, np.ascontiguousarray(rail_offsets, dtype=float), track.wheel_offset,
+        track.rail_inclination, wheel.knots, wheel.coefficients, rail.knots, rail.coefficients,
+        seed, warm_start, *_settings_tuple(settings), out)
+    return out, int(total)
+
+
+def single_contacts(pose, wheel, rail, track, side=0, settings=None):
+    """Contacts of one wheel at one pose at nominal rail position (cold start; for tests).
+
+    Parameters
+    ----------
+    pose : array_like, shape (6,)
+        ``[x, y, z, yaw, roll, pitch]`` [m, m, m, rad, rad, rad].
+    wheel, rail : ProfileSpline
+        Profiles [m].
+    track : TrackGeometry
+        Nominal geometry [m].
+    side : int
+        0 left, 1 right [-].
+    settings : ContactSearchSettings, optional
+        Numerical settings.
+
+    Returns
+    -------
+    ndarray, shape (MAX_CONTACTS, 18)
+        Records in the side frame (see :func:`contact_frame_nb`).
+    """
+    settings = settings or ContactSearchSettings()
+    centre, rot = side_pose(np.asarray(pose, dtype=float), side)
+    out = np.zeros((MAX_CONTACTS, RECORD))
+    tol, itmax, jump, distinct, step, kmin = _settings_tuple(settings)
+    wheel_contacts_nb(centre, rot, track.wheel_offset, track.rail_lateral, track.rail_vertical,
+                      track.rail_inclination, wheel.knots, wheel.coefficients, rail.knots,
+                      rail.coefficients, np.zeros((2, 4)), np.zeros(2, dtype=np.bool_),
+                      flange_seed(wheel, rail, settings.flange_slope), False, tol, itmax, jump,
+                      distinct, step, kmin, out)
+    return out
+
+
+def max_penetration(pose, wheel, rail, track, side, settings=None) -> float:
+    """Largest penetration of one wheel (negative: the smallest gap) [m]."""
+    rec = single_contacts(pose, wheel, rail, track, side, settings)
+    valid = rec[:, 17] > 0
+    if not np.any(valid):
+        raise ValueError("contact search found no solution")
+    return float(np.max(rec[valid, 4]))
+
+
+def rigid_contact_pose(lateral_displacement, yaw_angle, wheel, rail, track,
+                       penetration=0.0, settings=None, iterations=30):
+    """Vertical displacement and roll that give both wheels the same given penetration.
+
+    Used to put a wheelset on the rails for geometric checks (e.g. the Manchester benchmark,
+    where the vertical position follows from the load).
+
+    Parameters
+    ----------
+    lateral_displacement : float
+        Wheelset lateral displacement y [m].
+    yaw_angle : float
+        Yaw angle psi [rad].
+    wheel, rail : ProfileSpline
+        Profiles [m].
+    track : TrackGeometry
+        Nominal geometry [m].
+    penetration : float
+        Target penetration on both wheels (0: rigid contact) [m].
+    settings : ContactSearchSettings, optional
+        Numerical settings.
+    iterations : int
+        Fixed-point iterations [-].
+
+    Returns
+    -------
+    tuple of float
+        ``(z, roll)`` [m], [rad].
+    """
+    z = 0.0
+    roll = 0.0
+    half = track.wheel_offset
+    for _ in range(iterations):
+        pose = np.array([0.0, lateral_displacement, z, yaw_angle, roll, 0.0])
+        p_left = max_penetration(pose, wheel, rail, track, 0, settings)
+        p_right = max_penetration(pose, wheel, rail, track, 1, settings)
+        # d p / d z = -1 on both wheels; d p_left / d roll ~ -L, d p_right / d roll ~ +L.
+        e_left = p_left - penetration
+        e_right = p_right - penetration
+        dz = 0.5 * (e_left + e_right)
+        droll = (e_left - e_right) / (2.0 * half)
+        z += dz
+        roll += droll
+        if abs(dz) < 1.0e-10 and abs(droll) * half < 1.0e-10:
+            break
+    return z, roll
+
+
+def contact_setup(wheel_profile, rail_profile, gauge: float = 1.435,
+                  back_to_back: float = 1.360, wheel_radius: float = 0.460,
+                  inclination: float = 0.0, gauge_depth: float = 0.014,
+                  sample_step: float = 1.0e-4,
+                  settings: ContactSearchSettings | None = None):
+    """Splines and placement for the search from :class:`bogie_cli.contact.profiles.Profile`.
+
+    The rail is placed with :func:`bogie_cli.contact.geometry.place_rail` (inclination applied,
+    gauge point at ``gauge/2`` from the track centre, top at height 0), so the search and the
+    2-D contact table share the same placement. The fitted ranges of both profiles are
+    resampled every ``sample_step`` and interpolated by a cubic spline evaluated in numba.
+
+    Parameters
+    ----------
+    wheel_profile : Profile
+        Wheel profile (``kind="wheel"``, radius excess rho(s), s outward from the tape circle).
+    rail_profile : Profile
+        Rail profile (``kind="rail"``, height up, q outward).
+    gauge : float
+        Track gauge between the gauge points [m].
+    back_to_back : float
+        Flange-back distance of the wheelset [m].
+    wheel_radius : float
+        Tape-circle radius r0 [m].
+    inclination : float
+        Rail inclination angle, ``atan(1/40)`` for 1:40, 0 for a canted file [rad].
+    gauge_depth : float
+        Depth of the gauge point below the rail top [m].
+    sample_step : float
+        Resampling step of the profile splines [m].
+    settings : ContactSearchSettings, optional
+        Numerical settings for the vertical placement.
+
+    Returns
+    -------
+    wheel : ProfileSpline
+        Wheel radius ``g(s1w) = r0 + rho(s1w)`` [m].
+    rail : ProfileSpline
+        Placed rail height ``f(s2r)``, s2r = outward distance from the track centre [m].
+    track : TrackGeometry
+        Offsets, with the rail lowered so that the centred wheelset at z = 0 just touches.
+    """
+    from bogie_cli.contact.geometry import place_rail
+
+    placed = place_rail(rail_profile, gauge, inclination, gauge_depth)
+    w_lat, w_h = wheel_profile.sample(sample_step)
+    r_lat, r_h = placed.sample(sample_step)
+    wheel = ProfileSpline.from_points(w_lat, wheel_radius + w_h, name=wheel_profile.name)
+    rail = ProfileSpline.from_points(r_lat, r_h, name=rail_profile.name)
+    wheel_offset = 0.5 * back_to_back + wheel_profile.flange_back_offset
+    provisional = TrackGeometry(wheel_offset, 0.0, -wheel_radius, 0.0, wheel_radius)
+    gap = -max_penetration(np.zeros(6), wheel, rail, provisional, 0, settings)
+    track = TrackGeometry(wheel_offset, 0.0, -wheel_radius + gap, 0.0, wheel_radius)
+    return wheel, rail, track

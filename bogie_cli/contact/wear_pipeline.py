@@ -1,0 +1,358 @@
+"""Wear post-processor core (thesis Sect. 3.3.4, Fig. 6): arrays of wheelset motion in, contact
+quantities out. No file access here; the wear indices (thesis Eq. 13, 16) are computed from
+these arrays with :mod:`post.wear` in ``io.wear_results`` (``contact`` may not import ``post``).
+
+For every stored sample and every wheel: the ECF-A contact search (:mod:`contact.ecfa`, previous
+solution as the initial guess), the creepages (thesis Eq. 15, 24, 26; :mod:`contact.creepage`),
+the normal force from the penetration by Hertz (:mod:`contact.hertz`, approach-force law with the
+curvatures at the contact point), the creep forces by FASTSIM (:mod:`contact.fastsim`), the
+energy dissipation per contact (thesis Eq. 14).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+
+import numpy as np
+from numba import njit
+
+from bogie_cli.contact.creepage import creepages_nb
+from bogie_cli.contact.ecfa import (
+    MAX_CONTACTS,
+    ContactSearchSettings,
+    ProfileSpline,
+    TrackGeometry,
+    search_wheelset_history,
+)
+from bogie_cli.contact.fastsim import BOUND_PARABOLIC, SCHEME_STRIPS, fastsim_forces_nb
+from bogie_cli.contact.hertz import hertz_contact_nb, hertz_stiffness_nb
+from bogie_cli.contact.kalker import KALKER_TABLE_E3
+from bogie_cli.errors import InputError
+
+__all__ = [
+    "STATE_QUANTITIES",
+    "TRACK_QUANTITIES",
+    "WearSettings",
+    "WearPipelineResult",
+    "rail_offsets",
+    "run_wear_pipeline",
+]
+
+#: Order of the wheelset states (columns of ``states``) as stored by the engine.
+STATE_QUANTITIES = (
+    "longitudinal_displacement",
+    "lateral_displacement",
+    "vertical_displacement",
+    "yaw_angle",
+    "roll_angle",
+    "pitch_angle",
+    "longitudinal_velocity",
+    "lateral_velocity",
+    "vertical_velocity",
+    "yaw_rate",
+    "roll_rate",
+    "pitch_rate",
+)
+#: Order of the track quantities (columns of ``track``) at each wheelset.
+TRACK_QUANTITIES = (
+    "lateral_alignment",
+    "vertical_level",
+    "cross_level",
+    "gauge_deviation",
+    "curvature",
+    "cant_angle",
+)
+
+
+@dataclass(frozen=True)
+class WearSettings:
+    """Material, friction and discretisation of the post-processor.
+
+    Attributes
+    ----------
+    friction : float
+        Coefficient of friction mu [-].
+    shear_modulus : float
+        Combined shear modulus G (82 GPa in the Manchester benchmark) [Pa].
+    poisson_ratio : float
+        Poisson's ratio nu [-].
+    wear_coefficient : float
+        Archard wear coefficient k (default as ``post.wear.DEFAULT_WEAR_COEFFICIENT``) [-].
+    hardness : float
+        Hardness H of the softer material (default as ``post.wear.DEFAULT_HARDNESS``) [Pa].
+    grid : tuple of int
+        FASTSIM discretisation (nx, ny) [-].
+    search : ContactSearchSettings
+        Numerical settings of the contact search.
+    warm_start : bool
+        Previous solution as initial guess (thesis Fig. 6) [-].
+    """
+
+    friction: float = 0.3
+    shear_modulus: float = 82.0e9
+    poisson_ratio: float = 0.28
+    wear_coefficient: float = 1.0e-4
+    hardness: float = 2.6e9
+    grid: tuple = (20, 20)
+    search: ContactSearchSettings = field(default_factory=ContactSearchSettings)
+    warm_start: bool = True
+
+    def check(self) -> None:
+        """Raise :class:`InputError` for non-physical settings."""
+        checks = (
+            (self.friction, "friction", 0.0, 2.0),
+            (self.shear_modulus, "shear_modulus", 1.0e6, 1.0e13),
+            (self.poisson_ratio, "poisson_ratio", 0.0, 0.5),
+            (self.wear_coefficient, "wear_coefficient", 0.0, 1.0),
+            (self.hardness, "hardness", 1.0e6, 1.0e12),
+        )
+        for value, name, lo, hi in checks:
+            if not (math.isfinite(value) and lo <= value <= hi):
+                raise InputError(f"{name} must be between {lo:g} and {hi:g} (SI units), got "
+                                 f"{value!r}", field=name)
+        nx, ny = self.grid
+        if not (2 <= int(nx) <= 400 and 2 <= int(ny) <= 400):
+            raise InputError(f"FASTSIM grid must be two integers between 2 and 400, got "
+                             f"{self.grid!r}", field="grid")
+
+
+@dataclass
+class WearPipelineResult:
+    """Contact and wear quantities; per-contact arrays have shape (n, n_wheelsets, 2, 2).
+
+    Axis 2 is the side (0 left, 1 right), axis 3 the contact on that wheel (0 tread side,
+    1 second contact, e.g. flange). Attribute ``arrays`` maps a name to ``(array, units,
+    description)``; ``metrics`` maps a metric name to ``(value, units, method)``.
+    """
+
+    arrays: dict
+    metrics: dict
+    newton_solves: int
+    contact_solutions: int
+
+
+def rail_offsets(track: np.ndarray, geometry: TrackGeometry) -> np.ndarray:
+    """Rail profile origins in each wheel's side frame from the track irregularities.
+
+    The wheelset coordinates are relative to the design track frame; the irregularities move the
+    rails: left rail lateral ``+ alignment + gauge_deviation/2``, right rail (mirrored side
+    frame) ``- alignment + gauge_deviation/2``; heights ``level +- cross_level/2``. The small
+    roll of the rail heads caused by cross level is neglected (it is of order 1e-3 rad).
+
+    Parameters
+    ----------
+    track : ndarray, shape (n, 6)
+        Columns of :data:`TRACK_QUANTITIES` [m, m, m, m, 1/m, rad].
+    geometry : TrackGeometry
+        Nominal placement [m].
+
+    Returns
+    -------
+    ndarray, shape (n, 2, 2)
+        ``(lateral, vertical)`` of the rail profile origin per side [m].
+    """
+    track = np.asarray(track, dtype=float)
+    out = np.empty((track.shape[0], 2, 2))
+    align, level, cross, gauge = track[:, 0], track[:, 1], track[:, 2], track[:, 3]
+    out[:, 0, 0] = geometry.rail_lateral + align + 0.5 * gauge
+    out[:, 1, 0] = geometry.rail_lateral - align + 0.5 * gauge
+    out[:, 0, 1] = geometry.rail_vertical + level + 0.5 * cross
+    out[:, 1, 1] = geometry.rail_vertical + level - 0.5 * cross
+    return out
+
+
+@njit(cache=True)
+def _contact_forces_nb(records, states, track, speed, nominal_radius, stored_normal,
+                       combined_modulus, shear_modulus, poisson_ratio, friction, nx, ny, table,
+                       out):
+    """Creepage, Hertz and FASTSIM for every record of one wheelset (numba).
+
+    ``out[t, side, k, :]`` = ``[in_contact, x, y, z, nx, ny, nz, normal_force, a, b, xi, eta,
+    phi, fx, fy, mz, energy]`` in the track frame (right side mirrored back).
+    """
+    n = records.shape[0]
+    point = np.empty(3)
+    normal = np.empty(3)
+    centre = np.empty(3)
+    velocity = np.empty(3)
+    for t in range(n):
+        for side in range(2):
+            sign = 1.0 if side == 0 else -1.0
+            # Normal forces by Hertz from the penetration (or shares of a stored wheel force).
+            weights = np.zeros(records.shape[2])
+            total = 0.0
+            for k in range(records.shape[2]):
+                rec = records[t, side, k]
+                if rec[17] > 0.0 and rec[4] > 0.0:
+                    stiffness = hertz_stiffness_nb(rec[14], rec[15], combined_modulus)
+                    weights[k] = stiffness * rec[4] ** 1.5
+                    total += weights[k]
+            for k in range(records.shape[2]):
+                rec = records[t, side, k]
+                o = out[t, side, k]
+                for i in range(o.size):
+                    o[i] = 0.0
+                if weights[k] <= 0.0:
+                    continue
+                force = weights[k]
+                if stored_normal.shape[0] > 0:
+                    force = stored_normal[t, side] * weights[k] / total
+                    if not force > 0.0:
+                        continue
+                a, b, _, _ = hertz_contact_nb(rec[14], rec[15], force, combined_modulus)
+                point[0] = rec[5]
+                point[1] = sign * rec[6]
+                point[2] = rec[7]
+                normal[0] = rec[8]
+                normal[1] = sign * rec[9]
+                normal[2] = rec[10]
+                centre[0] = states[t, 0]
+                centre[1] = states[t, 1]
+                centre[2] = states[t, 2]
+                velocity[0] = states[t, 6]
+                velocity[1] = states[t, 7]
+                velocity[2] = states[t, 8]
+                spin_rate = speed / nominal_radius + states[t, 11]
+                xi, eta, phi = creepages_nb(point, normal, centre, velocity, states[t, 3],
+                                            states[t, 4], states[t, 9], states[t, 10],
+                                            spin_rate, speed, track[t, 4])
+                fx, fy, mz = fastsim_forces_nb(a, b, force, friction, xi, eta, phi,
+                                               shear_modulus, poisson_ratio, nx, ny,
+                                               BOUND_PARABOLIC, SCHEME_STRIPS, 1.1, table)
+                o[0] = 1.0
+                o[1] = point[0]
+                o[2] = point[1]
+                o[3] = point[2]
+                o[4] = normal[0]
+                o[5] = normal[1]
+                o[6] = normal[2]
+                o[7] = force
+                o[8] = a
+                o[9] = b
+                o[10] = xi
+                o[11] = eta
+                o[12] = phi
+                o[13] = fx
+                o[14] = fy
+                o[15] = mz
+                # Thesis Eq. 14 with the forces on the wheel opposing the slip: dissipation >= 0.
+                o[16] = -(fx * xi + fy * eta + mz * phi)
+
+
+def run_wear_pipeline(
+    time: np.ndarray,
+    speed: float,
+    states: np.ndarray,
+    track: np.ndarray,
+    wheel: ProfileSpline,
+    rail: ProfileSpline,
+    geometry: TrackGeometry,
+    settings: WearSettings | None = None,
+    stored_normal_force: np.ndarray | None = None,
+) -> WearPipelineResult:
+    """Run the wear post-processor of thesis Fig. 6 on stored wheelset motion.
+
+    Parameters
+    ----------
+    time : ndarray, shape (n,)
+        Sample instants, strictly increasing [s].
+    speed : float
+        Reference speed V [m/s].
+    states : ndarray, shape (n_wheelsets, n, 12)
+        Wheelset states in the order of :data:`STATE_QUANTITIES`, relative to the track frame;
+        ``pitch_rate`` is the perturbation of the nominal spin ``V/r0`` [m, rad, m/s, rad/s].
+    track : ndarray, shape (n_wheelsets, n, 6)
+        Track quantities at each wheelset, order of :data:`TRACK_QUANTITIES` [m, 1/m, rad].
+    wheel, rail : ProfileSpline
+        Profiles in the side frame (from :func:`bogie_cli.contact.ecfa.contact_setup`) [m].
+    geometry : TrackGeometry
+        Placement of wheels and rails [m].
+    settings : WearSettings, optional
+        Friction, material and discretisation.
+    stored_normal_force : ndarray, shape (n_wheelsets, n, 2), optional
+        Normal force per wheel from the simulation (the thesis' alternative to Hertz); if
+        given, it is shared between the contacts of a wheel in proportion to their Hertz
+        forces [N].
+
+    Returns
+    -------
+    WearPipelineResult
+        Arrays and metrics.
+    """
+    settings = settings or WearSettings()
+    settings.check()
+    time = np.asarray(time, dtype=float)
+    states = np.asarray(states, dtype=float)
+    track = np.asarray(track, dtype=float)
+    if states.ndim != 3 or states.shape[2] != len(STATE_QUANTITIES):
+        raise InputError(f"states must have shape (n_wheelsets, n, {len(STATE_QUANTITIES)})",
+                         field="states")
+    n_ws, n, _ = states.shape
+    if time.shape != (n,) or n < 2 or np.any(np.diff(time) <= 0.0):
+        raise InputError(f"time must be {n} strictly increasing instants [s]", field="time")
+    if track.shape != (n_ws, n, len(TRACK_QUANTITIES)):
+        raise InputError(f"track must have shape ({n_ws}, {n}, {len(TRACK_QUANTITIES)})",
+                         field="track")
+    if not (math.isfinite(speed) and speed > 0.0):
+        raise InputError(f"speed must be a positive number of m/s, got {speed!r}", field="speed")
+    if not (np.all(np.isfinite(states)) and np.all(np.isfinite(track))):
+        raise InputError("stored states and track quantities must be finite", field="states")
+    combined = settings.shear_modulus / (1.0 - settings.poisson_ratio)  # E* = G/(1-nu)
+    out = np.zeros((n, n_ws, 2, MAX_CONTACTS, 17))
+    newton = 0
+    nx, ny = (int(v) for v in settings.grid)
+    for w in range(n_ws):
+        poses = np.ascontiguousarray(states[w][:, :6])
+        offsets = rail_offsets(track[w], geometry)
+        records, solves = search_wheelset_history(poses, offsets, wheel, rail, geometry,
+                                                  settings.search, settings.warm_start)
+        newton += solves
+        if stored_normal_force is None:
+            stored = np.zeros((0, 2))
+        else:
+            stored = np.ascontiguousarray(np.asarray(stored_normal_force, dtype=float)[w])
+        block = np.zeros((n, 2, MAX_CONTACTS, 17))
+        _contact_forces_nb(records, np.ascontiguousarray(states[w]),
+                           np.ascontiguousarray(track[w]), float(speed),
+                           geometry.nominal_rolling_radius, stored, combined,
+                           settings.shear_modulus, settings.poisson_ratio, settings.friction,
+                           nx, ny, KALKER_TABLE_E3, block)
+        out[:, w] = block
+        # Profile coordinates from the search records (side frame = profile coordinates).
+        if w == 0:
+            profile_coords = np.zeros((n, n_ws, 2, MAX_CONTACTS, 4))
+        profile_coords[:, w, :, :, 0] = records[:, :, :, 2]
+        profile_coords[:, w, :, :, 1] = records[:, :, :, 16]
+        profile_coords[:, w, :, :, 2] = records[:, :, :, 11]
+        profile_coords[:, w, :, :, 3] = records[:, :, :, 13]
+    in_contact = out[..., 0] > 0.0
+    mask = np.where(in_contact, 1.0, np.nan)
+    arrays = {
+        "in_contact": (in_contact, "1", "contact with positive penetration (thesis Eq. 23)"),
+        "contact_point_x": (out[..., 1], "m", "contact point on the rail, track frame x"),
+        "contact_point_y": (out[..., 2], "m", "contact point on the rail, track frame y (left)"),
+        "contact_point_z": (out[..., 3], "m", "contact point on the rail, track frame z (up)"),
+        "wheel_profile_coordinate": (profile_coords[..., 0] * mask, "m",
+                                     "s1w: wheel profile coordinate from the tape circle, "
+                                     "outward positive"),
+        "rail_profile_coordinate": (profile_coords[..., 1] * mask, "m",
+                                    "s2r: rail coordinate, outward distance from the track "
+                                    "centre line"),
+        "rolling_radius": (profile_coords[..., 2] * mask, "m", "wheel radius g(s1w) at the "
+                           "contact point"),
+        "contact_angle": (profile_coords[..., 3] * mask, "rad", "angle of the rail normal from "
+                          "the vertical, positive towards the track centre"),
+        "normal_force": (out[..., 7], "N", "normal force, Hertz from the penetration"),
+        "semi_axis_x": (out[..., 8], "m", "Hertz semi-axis a, rolling direction"),
+        "semi_axis_y": (out[..., 9], "m", "Hertz semi-axis b, lateral"),
+        "creepage_longitudinal": (out[..., 10], "1", "nu_xi, thesis Eq. 15/24"),
+        "creepage_lateral": (out[..., 11], "1", "nu_eta, thesis Eq. 15/24"),
+        "creepage_spin": (out[..., 12], "1/m", "phi, thesis Eq. 15/26"),
+        "creep_force_longitudinal": (out[..., 13], "N", "FASTSIM F_xi on the wheel"),
+        "creep_force_lateral": (out[..., 14], "N", "FASTSIM F_eta on the wheel"),
+        "spin_moment": (out[..., 15], "N m", "FASTSIM M on the wheel about the normal"),
+        "energy_dissipation": (out[..., 16], "N", "thesis Eq. 14 (energy per unit distance, "
+                               ">= 0 with forces opposing slip)"),
+    }
+    return WearPipelineResult(arrays, {}, newton, int(n * n_ws * 2))

@@ -1,0 +1,440 @@
+"""Read a simulation's stored wheelset motion and add the wear post-processor's results to it.
+
+Layout read (written by the engine; missing rates and track quantities are taken as zero and
+listed in the attribute ``assumed_zero`` of the new group)::
+
+    time (n,) [s], distance (n,) [m], attrs speed [m/s] (root, or on time/distance)
+    scenario                              YAML text naming the profiles (optional)
+    states/wheelset_<k>/<quantity>        see contact.wear_pipeline.STATE_QUANTITIES
+    track/wheelset_<k>/<quantity>         see contact.wear_pipeline.TRACK_QUANTITIES
+    contact/wheelset_<k>/<side>/normal_force   optional, used with normal_force="stored"
+
+Layout written, atomically (``atomic_h5(path, copy_existing=True)``: on failure the file is
+byte-identical to before; a previous ``wear_postprocessor`` group is replaced, nothing else is
+touched)::
+
+    wear_postprocessor/                   attrs: method, settings, profiles
+    wear_postprocessor/wheelset_<k>/<quantity>   (n, 2 sides, 2 contacts) or (n, 2) or (2,)
+    metrics/wear_ecfa/<name>              energy_rms, energy_rms_total, dissipated_energy,
+                                          archard_volume
+"""
+
+from __future__ import annotations
+
+import math
+import re
+from dataclasses import asdict, dataclass
+from pathlib import Path
+
+import numpy as np
+
+from bogie_cli.contact.ecfa import MAX_CONTACTS, contact_setup
+from bogie_cli.contact.wear_pipeline import (
+    STATE_QUANTITIES,
+    TRACK_QUANTITIES,
+    WearPipelineResult,
+    WearSettings,
+    run_wear_pipeline,
+)
+from bogie_cli.errors import InputError, ResultFileError
+from bogie_cli.io.hdf5 import atomic_h5, open_result, write_dataset, write_metric
+from bogie_cli.post.wear import archard_volume, energy_rms, wear_number
+
+__all__ = ["StoredMotion", "WearGeometry", "read_stored_motion", "compute_wear",
+           "wear_metrics_from_arrays", "write_wear_results", "postprocess_wear_file"]
+
+GROUP = "wear_postprocessor"
+METRIC_GROUP = "wear_ecfa"
+SIDES = ("left", "right")
+
+
+@dataclass
+class StoredMotion:
+    """Wheelset motion read from a result file.
+
+    Attributes
+    ----------
+    time : ndarray, shape (n,)
+        Instants [s].
+    speed : float
+        Reference speed V [m/s].
+    states : ndarray, shape (n_wheelsets, n, 12)
+        Order of ``STATE_QUANTITIES`` [m, rad, m/s, rad/s].
+    track : ndarray, shape (n_wheelsets, n, 6)
+        Order of ``TRACK_QUANTITIES`` [m, 1/m, rad].
+    normal_force : ndarray or None, shape (n_wheelsets, n, 2)
+        Stored wheel normal forces if present [N].
+    scenario : dict
+        Parsed scenario YAML (empty if none) [-].
+    assumed_zero : list of str
+        Datasets that were missing and taken as zero.
+    """
+
+    time: np.ndarray
+    speed: float
+    states: np.ndarray
+    track: np.ndarray
+    normal_force: np.ndarray | None
+    scenario: dict
+    assumed_zero: list
+
+
+@dataclass(frozen=True)
+class WearGeometry:
+    """Profiles and their placement for the post-processor.
+
+    Attributes
+    ----------
+    wheel_profile, rail_profile : str
+        Profile files (SIMPACK .prw/.prr or two-column text, read by ``io.profile_files``).
+    gauge : float
+        Track gauge [m].
+    back_to_back : float
+        Flange-back distance [m].
+    wheel_radius : float
+        Tape-circle radius r0 [m].
+    inclination : float
+        Rail inclination angle, 0 for a canted rail file [rad].
+    """
+
+    wheel_profile: str
+    rail_profile: str
+    gauge: float = 1.435
+    back_to_back: float = 1.360
+    wheel_radius: float = 0.460
+    inclination: float = math.atan(1.0 / 40.0)
+
+
+def _speed(h5, path) -> float:
+    for node in (h5, h5.get("time"), h5.get("distance")):
+        if node is not None and "speed" in node.attrs:
+            value = float(np.asarray(node.attrs["speed"]).ravel()[0])
+            if math.isfinite(value) and value > 0:
+                return value
+    if "distance" in h5 and "time" in h5:
+        t = np.asarray(h5["time"][()], dtype=float)
+        s = np.asarray(h5["distance"][()], dtype=float)
+        if t.size > 1 and t[-1] > t[0]:
+            return float((s[-1] - s[0]) / (t[-1] - t[0]))
+    raise ResultFileError("no positive 'speed' attribute and no time/distance to derive it.",
+                          file=str(path), field="speed")
+
+
+def read_stored_motion(path: str | Path) -> StoredMotion:
+    """Read the stored wheelset motion of a simulation result file.
+
+    Parameters
+    ----------
+    path : str or Path
+        A ``bogie.simulation`` HDF5 file.
+
+    Returns
+    -------
+    StoredMotion
+        The arrays the post-processor needs.
+
+    Raises
+    ------
+    ResultFileError
+        If the file is not a simulation file or has no wheelset states.
+    """
+    import yaml
+
+    path = Path(path)
+    with open_result(path, "bogie.simulation") as h5:
+        if "time" not in h5:
+            raise ResultFileError("no 'time' dataset.", file=str(path), field="time")
+        time = np.asarray(h5["time"][()], dtype=float)
+        speed = _speed(h5, path)
+        states_group = h5.get("states")
+        names = sorted((k for k in (states_group or {}) if re.fullmatch(r"wheelset_\d+", k)),
+                       key=lambda k: int(k.split("_")[1]))
+        if not names:
+            raise ResultFileError("no 'states/wheelset_<k>' groups: nothing to post-process.",
+                                  file=str(path), field="states")
+        n = time.size
+        states = np.zeros((len(names), n, len(STATE_QUANTITIES)))
+        track = np.zeros((len(names), n, len(TRACK_QUANTITIES)))
+        normal = np.full((len(names), n, 2), np.nan)
+        assumed = []
+        for w, name in enumerate(names):
+            for j, q in enumerate(STATE_QUANTITIES):
+                key = f"states/{name}/{q}"
+                if key in h5:
+                    states[w, :, j] = _column(h5[key], n, path, key)
+                elif q in ("lateral_displacement", "yaw_angle"):
+                    raise ResultFileError(f"missing '{key}'.", file=str(path), field=key)
+                else:
+                    assumed.append(key)
+            for j, q in enumerate(TRACK_QUANTITIES):
+                key = f"track/{name}/{q}"
+                if key in h5:
+                    track[w, :, j] = _column(h5[key], n, path, key)
+                else:
+                    assumed.append(key)
+            for side, side_name in enumerate(SIDES):
+                key = f"contact/{name}/{side_name}/normal_force"
+                if key in h5:
+                    normal[w, :, side] = _column(h5[key], n, path, key)
+        scenario = {}
+        if "scenario" in h5:
+            text = h5["scenario"][()]
+            text = text.decode("utf-8") if isinstance(text, bytes) else str(text)
+            try:
+                loaded = yaml.safe_load(text)
+            except yaml.YAMLError:
+                loaded = None
+            scenario = loaded if isinstance(loaded, dict) else {}
+    has_normal = bool(np.all(np.isfinite(normal)))
+    return StoredMotion(time, speed, states, track, normal if has_normal else None, scenario,
+                        assumed)
+
+
+def _column(dataset, n, path, key) -> np.ndarray:
+    data = np.asarray(dataset[()], dtype=float).ravel()
+    if data.size != n:
+        raise ResultFileError(f"'{key}' has {data.size} samples, 'time' has {n}.",
+                              file=str(path), field=key)
+    return data
+
+
+def _find_key(node, names):
+    """First value of any of ``names`` in a nested mapping (depth-first)."""
+    if isinstance(node, dict):
+        for key in names:
+            if key in node and not isinstance(node[key], dict):
+                return node[key]
+        for value in node.values():
+            found = _find_key(value, names)
+            if found is not None:
+                return found
+    return None
+
+
+def geometry_from_scenario(scenario: dict, base: Path, wheel_profile=None, rail_profile=None,
+                           inclination=None) -> WearGeometry:
+    """Profiles and placement from command-line choices, else from the scenario text.
+
+    Parameters
+    ----------
+    scenario : dict
+        Parsed scenario YAML of the result file.
+    base : Path
+        Folder against which relative profile paths in the scenario are resolved.
+    wheel_profile, rail_profile : str or None
+        Override files.
+    inclination : str, float or None
+        Override of the rail inclination (``"1:40"``, ``"none"`` or a slope).
+
+    Returns
+    -------
+    WearGeometry
+        Geometry for :func:`compute_wear`.
+    """
+    from bogie_cli.contact.geometry import parse_inclination
+
+    def resolve(value, what):
+        if value is None:
+            raise InputError(f"no {what} profile: give --{what}-profile FILE (the scenario "
+                             "stored in the result file names none).", field=f"{what}_profile")
+        candidate = Path(str(value))
+        if not candidate.is_absolute() and not candidate.exists():
+            candidate = base / candidate
+        return str(candidate)
+
+    wheel = resolve(wheel_profile or _find_key(scenario, ("wheel_profile",)), "wheel")
+    rail = resolve(rail_profile or _find_key(scenario, ("rail_profile",)), "rail")
+    incl = inclination
+    if incl is None:
+        incl = _find_key(scenario, ("rail_inclination", "inclination"))
+    angle = parse_inclination(incl) if incl is not None else math.atan(1.0 / 40.0)
+    gauge = _find_key(scenario, ("gauge", "track_gauge"))
+    b2b = _find_key(scenario, ("back_to_back", "flange_back_distance"))
+    r0 = _find_key(scenario, ("wheel_radius", "nominal_rolling_radius"))
+    return WearGeometry(wheel, rail, float(gauge) if gauge else 1.435,
+                        float(b2b) if b2b else 1.360, float(r0) if r0 else 0.460, angle)
+
+
+def compute_wear(motion: StoredMotion, geometry: WearGeometry,
+                 settings: WearSettings | None = None,
+                 normal_force: str = "hertz") -> WearPipelineResult:
+    """Profiles -> search setup -> pipeline -> metrics.
+
+    Parameters
+    ----------
+    motion : StoredMotion
+        From :func:`read_stored_motion`.
+    geometry : WearGeometry
+        Profiles and placement.
+    settings : WearSettings, optional
+        Friction, material, grid.
+    normal_force : {"hertz", "stored"}
+        Normal force from the penetration (Hertz) or the file's stored wheel forces.
+
+    Returns
+    -------
+    WearPipelineResult
+        Arrays and metrics.
+    """
+    from bogie_cli.io.profile_files import read_profile
+
+    settings = settings or WearSettings()
+    wheel_profile = read_profile(geometry.wheel_profile, kind="wheel")
+    rail_profile = read_profile(geometry.rail_profile, kind="rail")
+    wheel, rail, track = contact_setup(wheel_profile, rail_profile, geometry.gauge,
+                                       geometry.back_to_back, geometry.wheel_radius,
+                                       geometry.inclination, settings=settings.search)
+    if normal_force not in ("hertz", "stored"):
+        raise InputError(f"normal force source must be 'hertz' or 'stored', got "
+                         f"{normal_force!r}", field="normal_force")
+    stored = None
+    if normal_force == "stored":
+        if motion.normal_force is None:
+            raise InputError("the result file has no contact/wheelset_<k>/<side>/normal_force "
+                             "datasets; use the Hertz normal force.", field="normal_force")
+        stored = motion.normal_force
+    result = run_wear_pipeline(motion.time, motion.speed, motion.states, motion.track, wheel,
+                               rail, track, settings, stored)
+    result.metrics = wear_metrics_from_arrays(motion.time, motion.speed, result.arrays,
+                                              settings)
+    return result
+
+
+def wear_metrics_from_arrays(time, speed, arrays, settings: WearSettings) -> dict:
+    """Gamma_w (thesis Eq. 16), dissipated energy and Archard volume (Eq. 13) via ``post.wear``.
+
+    Parameters
+    ----------
+    time : ndarray, shape (n,)
+        Instants [s].
+    speed : float
+        Reference speed [m/s].
+    arrays : dict
+        ``WearPipelineResult.arrays``; per-wheel arrays are added to it.
+    settings : WearSettings
+        Archard k and H.
+
+    Returns
+    -------
+    dict
+        ``name -> (value, units, method)``.
+    """
+    get = {k: v[0] for k, v in arrays.items()}
+    per_contact = wear_number(get["creep_force_longitudinal"], get["creep_force_lateral"],
+                              get["spin_moment"], get["creepage_longitudinal"],
+                              get["creepage_lateral"], get["creepage_spin"])
+    per_wheel = per_contact.sum(axis=3)  # (n, n_ws, 2)
+    gamma = energy_rms(time, per_wheel)  # (n_ws, 2)
+    gamma_total = float(energy_rms(time, per_wheel.sum(axis=(1, 2))))
+    energy = np.trapezoid(speed * per_wheel, time, axis=0)
+    n, n_ws = per_wheel.shape[:2]
+
+    def fold(a):  # (n, n_ws, sides, contacts) -> (n, n_ws * contacts, sides)
+        return np.ascontiguousarray(np.swapaxes(a, 2, 3)).reshape(n, n_ws * MAX_CONTACTS, 2)
+
+    volume = archard_volume(time, speed, fold(get["normal_force"]),
+                            fold(get["creepage_longitudinal"]), fold(get["creepage_lateral"]),
+                            settings.wear_coefficient, settings.hardness)
+    volume = volume.reshape(n_ws, MAX_CONTACTS, 2).sum(axis=1)
+    arrays["wear_number"] = (per_wheel, "N", "|F_xi nu_xi| + |F_eta nu_eta| + |M phi| summed "
+                             "over the contacts of each wheel (integrand of thesis Eq. 16)")
+    arrays["energy_rms_per_wheel"] = (gamma, "N", "Gamma_w of thesis Eq. 16 per wheel")
+    arrays["archard_volume_per_wheel"] = (volume, "m^3", "Archard k N s / H (thesis Eq. 13) "
+                                          "per wheel, ds = V |(nu_xi, nu_eta)| dt")
+    arrays["dissipated_energy_per_wheel"] = (energy, "J", "integral of V times the wear "
+                                             "number per wheel")
+    return {
+        "energy_rms": (float(np.max(gamma)), "N", "Gamma_w (thesis Eq. 16) per wheel from the "
+                       "ECF-A search, Hertz and FASTSIM; maximum over wheels"),
+        "energy_rms_total": (gamma_total, "N", "thesis Eq. 16 applied to the sum over wheels"),
+        "dissipated_energy": (float(np.sum(energy)), "J", "integral of V times the wear number, "
+                              "summed over wheels"),
+        "archard_volume": (float(np.sum(volume)), "m^3",
+                           f"Archard (thesis Eq. 13), k = {settings.wear_coefficient:g}, "
+                           f"H = {settings.hardness:g} Pa, ds = V |(nu_xi, nu_eta)| dt, summed "
+                           "over wheels"),
+    }
+
+
+def write_wear_results(path: str | Path, result: WearPipelineResult, geometry: WearGeometry,
+                       settings: WearSettings, assumed_zero=()) -> None:
+    """Add ``wear_postprocessor/`` and ``metrics/wear_ecfa/`` to the file, atomically.
+
+    Parameters
+    ----------
+    path : str or Path
+        The simulation file (amended in place on success only).
+    result : WearPipelineResult
+        From :func:`compute_wear`.
+    geometry : WearGeometry
+        Recorded as attributes.
+    settings : WearSettings
+        Recorded as attributes.
+    assumed_zero : sequence of str
+        Missing input datasets that were taken as zero.
+    """
+    with atomic_h5(path, copy_existing=True) as h5:
+        if GROUP in h5:
+            del h5[GROUP]
+        group = h5.create_group(GROUP)
+        group.attrs["method"] = ("ECF-A contact search (thesis Eq. 17-23) with the previous "
+                                 "solution as initial guess, creepages Eq. 15/24/26, Hertz "
+                                 "normal force, FASTSIM (parabolic bound), Eq. 13/14/16")
+        group.attrs["wheel_profile"] = geometry.wheel_profile
+        group.attrs["rail_profile"] = geometry.rail_profile
+        for key in ("gauge", "back_to_back", "wheel_radius", "inclination"):
+            group.attrs[key] = float(getattr(geometry, key))
+        for key, value in asdict(settings).items():
+            if key == "search":
+                continue
+            group.attrs[key] = np.asarray(value) if isinstance(value, tuple) else value
+        group.attrs["newton_solves"] = int(result.newton_solves)
+        group.attrs["contact_solutions"] = int(result.contact_solutions)
+        group.attrs["assumed_zero"] = ", ".join(assumed_zero)
+        n_ws = next(iter(result.arrays.values()))[0].shape[1]
+        for w in range(n_ws):
+            sub = group.create_group(f"wheelset_{w}")
+            for name, (array, units, description) in result.arrays.items():
+                data = np.asarray(array)
+                if data.dtype == bool:
+                    data = data.astype(np.int8)
+                part = data[w] if data.shape[0] == n_ws and data.ndim == 2 else data[:, w]
+                write_dataset(sub, name, part, units, description + " (axes: time, side "
+                              "0 left / 1 right, contact 0 tread side / 1 second)"
+                              if part.ndim == 3 else description)
+        for name, (value, units, method) in result.metrics.items():
+            write_metric(h5, f"{METRIC_GROUP}.{name}", value, units, method)
+
+
+def postprocess_wear_file(path: str | Path, wheel_profile=None, rail_profile=None,
+                          inclination=None, settings: WearSettings | None = None,
+                          normal_force: str = "hertz") -> WearPipelineResult:
+    """Read, compute and write: the whole ``bogie wear`` command as a library call.
+
+    Parameters
+    ----------
+    path : str or Path
+        Simulation result file, amended atomically.
+    wheel_profile, rail_profile : str or None
+        Profile files overriding the scenario's.
+    inclination : str, float or None
+        Rail inclination override (``"1:40"``, ``"none"``).
+    settings : WearSettings, optional
+        Friction, material, grid.
+    normal_force : {"hertz", "stored"}
+        Normal force source.
+
+    Returns
+    -------
+    WearPipelineResult
+        What was written.
+    """
+    path = Path(path)
+    settings = settings or WearSettings()
+    settings.check()
+    motion = read_stored_motion(path)
+    geometry = geometry_from_scenario(motion.scenario, path.parent, wheel_profile,
+                                      rail_profile, inclination)
+    result = compute_wear(motion, geometry, settings, normal_force)
+    write_wear_results(path, result, geometry, settings, motion.assumed_zero)
+    return result
