@@ -60,3 +60,33 @@ def test_bad_input_exits_2_with_message(capsys, argv, field):
     code, out, err = _run(capsys, argv)
     assert code == 2
     assert field in err and "Traceback" not in err
+
+
+def test_dispatcher_validates_and_broadcasts():
+    import numpy as np
+
+    from bogie_cli.contact.creep import creep_forces
+    from bogie_cli.contact.kalker import kalker_c33_unverified
+    from bogie_cli.errors import InputError
+
+    with pytest.raises(InputError, match="unknown creep method"):
+        creep_forces("magic", (5e-3, 5e-3), 1e5, 0.3, (0, 0, 0))
+    with pytest.raises(InputError, match="semi-axis b"):
+        creep_forces("linear", (5e-3, 0.0), 1e5, 0.3, (0, 0, 0))
+    with pytest.raises(InputError, match="normal force"):
+        creep_forces("polach", (5e-3, 5e-3), -1.0, 0.3, (0, 0, 0))
+    xi = np.array([1e-4, 1e-3, 1e-2])
+    for method in ("fastsim", "polach", "heuristic", "linear"):
+        fx, fy, mz = creep_forces(method, (6e-3, 8e-3), 8e4, 0.3, (xi, 0.0, 0.0))
+        assert fx.shape == (3,) and np.all(fx < 0)
+    # the bounded laws never exceed mu N (Coulomb); the linear law does at xi = 1e-2
+    for method in ("fastsim", "polach", "heuristic"):
+        fx, fy, _ = creep_forces(method, (6e-3, 8e-3), 8e4, 0.3, (xi, 2e-3, 0.5))
+        assert np.all(np.hypot(fx, fy) <= 0.3 * 8e4 * (1 + 1e-9))
+    fx, _, _ = creep_forces("linear", (6e-3, 8e-3), 8e4, 0.3, (xi, 0.0, 0.0))
+    assert -fx[-1] > 0.3 * 8e4
+    # heuristic with C33: spin moment -f33 phi at small spin (Shen-Hedrick-Elkins linear limit)
+    c33 = float(kalker_c33_unverified(0.75, 0.28))
+    _, _, mz = creep_forces("heuristic", (6e-3, 8e-3), 8e4, 0.3, (0.0, 0.0, 1e-5),
+                            spin_coefficient_c33=c33)
+    assert float(mz) == pytest.approx(-82e9 * (48e-6) ** 2 * c33 * 1e-5, rel=1e-4)
