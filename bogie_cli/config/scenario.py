@@ -182,8 +182,13 @@ def _embed(document: dict[str, Any], key: str, base_dir: Path, scenario_file: Pa
     return path.parent
 
 
-def resolve_document(path: str | Path) -> tuple[dict[str, Any], Path, Path]:
+def resolve_document(
+    path: str | Path, references: dict[str, Any] | None = None
+) -> tuple[dict[str, Any], Path, Path]:
     """Load a scenario file and embed its vehicle and track files.
+
+    ``references`` replaces the ``vehicle``/``track`` entries before embedding (an override
+    ``--set track=tracks/other.yaml`` names another file, relative to the scenario).
 
     Returns
     -------
@@ -196,6 +201,7 @@ def resolve_document(path: str | Path) -> tuple[dict[str, Any], Path, Path]:
     """
     path = Path(path)
     document = load_yaml(path)
+    document.update(references or {})
     base_dir = path.resolve().parent
     _embed(document, "vehicle", base_dir, path)
     track_dir = _embed(document, "track", base_dir, path)
@@ -221,8 +227,10 @@ def load_scenario(
     InputError
         Missing or malformed files, unknown keys, out-of-range values.
     """
-    document, base_dir, track_dir = resolve_document(path)
-    merged = apply_overrides(document, dict(overrides or {}), file=str(path))
+    overrides = dict(overrides or {})
+    references = {key: overrides.pop(key) for key in ("vehicle", "track") if key in overrides}
+    document, base_dir, track_dir = resolve_document(path, references)
+    merged = apply_overrides(document, overrides, file=str(path))
     if seed is not None:
         merged["seed"] = int(seed)
     config = validate_model(ScenarioConfig, merged, file=path)
