@@ -61,14 +61,33 @@ def _check(lateral, delta_r):
     return y, d
 
 
+def _potential(points, y, d, V_nodes):
+    """Exact integral of the piecewise-linear Delta r / 2 from y[0] to each point [m^2]."""
+    j = np.clip(np.searchsorted(y, points, side="right") - 1, 0, y.size - 2)
+    h = points - y[j]
+    slope = (d[j + 1] - d[j]) / (y[j + 1] - y[j])
+    return V_nodes[j] + 0.5 * (d[j] * h + 0.5 * slope * h * h)
+
+
 def _integral_method(y, d, amplitudes):
     yf = np.linspace(y[0], y[-1], _FINE_POINTS)
     # Delta r is tabulated at discrete points; linear interpolation between them, as the file
     # data are meant (the potential is its exact integral, piecewise quadratic).
-    df = np.interp(yf, y, d)
-    V = np.concatenate(([0.0], np.cumsum(0.5 * (df[1:] + df[:-1]) * np.diff(yf)))) * 0.5
+    V_nodes = np.concatenate(([0.0], np.cumsum(0.5 * (d[1:] + d[:-1]) * np.diff(y)))) * 0.5
+    V = _potential(yf, y, d, V_nodes)
     i_eq = int(np.argmin(V))
-    V = V - V[i_eq]
+    V_shift = V[i_eq]
+    V = V - V_shift
+
+    def refine(y_turn, E):
+        # Newton on the exact potential, V' = Delta r / 2 (the fine grid only brackets).
+        for _ in range(3):
+            slope = 0.5 * np.interp(y_turn, y, d)
+            if slope == 0.0:
+                break
+            excess = _potential(np.array([y_turn]), y, d, V_nodes)[0] - V_shift - E
+            y_turn = y_turn - excess / slope
+        return y_turn
     left_V = V[: i_eq + 1][::-1]  # decreasing y from equilibrium
     left_y = yf[: i_eq + 1][::-1]
     right_V = V[i_eq:]
@@ -86,7 +105,8 @@ def _integral_method(y, d, amplitudes):
         yr = np.interp(E, right_env[max(ir - 1, 0) : ir + 1], right_y[max(ir - 1, 0) : ir + 1])
         return yl, yr
 
-    t = np.linspace(-0.5 * np.pi, 0.5 * np.pi, _QUADRATURE_POINTS)
+    # Midpoint rule in t (open: the endpoints, where E - V vanishes, are never evaluated).
+    t = -0.5 * np.pi + (np.arange(_QUADRATURE_POINTS) + 0.5) * np.pi / _QUADRATURE_POINTS
     result = np.full(amplitudes.size, np.nan)
     e_max = min(left_env[-1], right_env[-1])
     for k, amp in enumerate(amplitudes):
@@ -103,18 +123,23 @@ def _integral_method(y, d, amplitudes):
                 hi = mid
         E = 0.5 * (lo + hi)
         yl, yr = turning(E)
+        if E <= 1e-12 * e_max or not (yr > yl):
+            # Delta r vanishes over the whole excursion: no restoring force, infinite wavelength.
+            result[k] = 0.0
+            continue
+        yl, yr = refine(yl, E), refine(yr, E)
         centre, half = 0.5 * (yl + yr), 0.5 * (yr - yl)
         ys = centre + half * np.sin(t)
-        gap = E - np.interp(ys, yf, V)
+        gap = E - _potential(ys, y, d, V_nodes) + V_shift
         with np.errstate(divide="ignore", invalid="ignore"):
             integrand = half * np.cos(t) / np.sqrt(np.maximum(2.0 * gap, 0.0))
-        integrand[~np.isfinite(integrand)] = np.nan
-        # Endpoints: the limit of the integrand is finite; fill by the neighbours.
-        integrand[0], integrand[-1] = integrand[1], integrand[-2]
-        if not np.all(np.isfinite(integrand)):
-            good = np.isfinite(integrand)
+        good = np.isfinite(integrand) & (gap > 0.0)
+        if not np.any(good):
+            result[k] = 0.0
+            continue
+        if not np.all(good):  # rounding right at a turning point: the limit is finite
             integrand = np.interp(t, t[good], integrand[good])
-        half_wave = np.trapezoid(integrand, t)
+        half_wave = np.sum(integrand) * np.pi / _QUADRATURE_POINTS
         wavelength = 2.0 * half_wave
         result[k] = (2.0 * np.pi / wavelength) ** 2
     return result
