@@ -94,7 +94,7 @@ from bogie_cli.vehicle.codes import (  # noqa: F401  (re-exported for callers)
 )
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def _locate(start, step, n, s):
     u = (s - start) / step
     if u <= 0.0:
@@ -105,7 +105,7 @@ def _locate(start, step, n, s):
     return i, u - i
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def _val(trk, row, i, w):
     return trk[row, i] * (1.0 - w) + trk[row, i + 1] * w
 
@@ -156,7 +156,7 @@ def _point_motion(full, fullv, b, px, py, pz, bod, stb, stp, stv, speed, out):
     out[11] = ps - rdpsi
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def _axis_motion(full, fullv, b, px, py, pz, bod, stb, stp, stv, speed, axis):
     """Displacement and velocity of a body point along one axis (0-5), as in _point_motion."""
     if b < 0:
@@ -165,8 +165,10 @@ def _axis_motion(full, fullv, b, px, py, pz, bod, stb, stp, stv, speed, axis):
     if axis == 0:
         dpsi = stv[stp, TR_HEADING] - stv[stb, TR_HEADING]
         rdpsi = speed * (stv[stp, TR_KAPPA] - stv[stb, TR_KAPPA])
-        return (full[o] + full[o + 4] * pz - full[o + 5] * py + dpsi * py,
-                fullv[o] + fullv[o + 4] * pz - fullv[o + 5] * py + rdpsi * py)
+        return (
+            full[o] + full[o + 4] * pz - full[o + 5] * py + dpsi * py,
+            fullv[o] + fullv[o + 4] * pz - fullv[o + 5] * py + rdpsi * py,
+        )
     if axis == 1:
         th_b = stv[stb, TR_HEADING]
         dpsi = stv[stp, TR_HEADING] - th_b
@@ -175,23 +177,31 @@ def _axis_motion(full, fullv, b, px, py, pz, bod, stb, stp, stv, speed, axis):
         rdy = speed * (dpsi - stv[stb, TR_KAPPA] * px)
         rdphi = speed * (stv[stp, TR_DCANT] - stv[stb, TR_DCANT])
         h = bod[b, 5] + pz
-        return (full[o + 1] + full[o + 5] * px - full[o + 3] * pz - dy + dphi * h,
-                fullv[o + 1] + fullv[o + 5] * px - fullv[o + 3] * pz - rdy + rdphi * h)
+        return (
+            full[o + 1] + full[o + 5] * px - full[o + 3] * pz - dy + dphi * h,
+            fullv[o + 1] + fullv[o + 5] * px - fullv[o + 3] * pz - rdy + rdphi * h,
+        )
     if axis == 2:
         dphi = stv[stp, TR_CANT] - stv[stb, TR_CANT]
         rdphi = speed * (stv[stp, TR_DCANT] - stv[stb, TR_DCANT])
-        return (full[o + 2] + full[o + 3] * py - full[o + 4] * px - dphi * py,
-                fullv[o + 2] + fullv[o + 3] * py - fullv[o + 4] * px - rdphi * py)
+        return (
+            full[o + 2] + full[o + 3] * py - full[o + 4] * px - dphi * py,
+            fullv[o + 2] + fullv[o + 3] * py - fullv[o + 4] * px - rdphi * py,
+        )
     if axis == 3:
-        return (full[o + 3] - (stv[stp, TR_CANT] - stv[stb, TR_CANT]),
-                fullv[o + 3] - speed * (stv[stp, TR_DCANT] - stv[stb, TR_DCANT]))
+        return (
+            full[o + 3] - (stv[stp, TR_CANT] - stv[stb, TR_CANT]),
+            fullv[o + 3] - speed * (stv[stp, TR_DCANT] - stv[stb, TR_DCANT]),
+        )
     if axis == 4:
         return full[o + 4], fullv[o + 4]
-    return (full[o + 5] - (stv[stp, TR_HEADING] - stv[stb, TR_HEADING]),
-            fullv[o + 5] - speed * (stv[stp, TR_KAPPA] - stv[stb, TR_KAPPA]))
+    return (
+        full[o + 5] - (stv[stp, TR_HEADING] - stv[stb, TR_HEADING]),
+        fullv[o + 5] - speed * (stv[stp, TR_KAPPA] - stv[stb, TR_KAPPA]),
+    )
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def _apply(force, b, axis, px, py, pz, f):
     """Add a force f along ``axis`` (0-2) or a moment about axis-3 (3-5) at a body point."""
     if b < 0:
@@ -230,22 +240,53 @@ def _table_force(ftab, ftab_n, idx, d):
 
 
 @njit(cache=True)
-def rhs(t, x, speed, bod, tmap, pmap, minv, eli, elf, ftab, ftab_n, coi, cof, stoff, bst,
-        trk, start, step, ndof, dx, cout, record, work):
+def rhs(
+    t,
+    x,
+    speed,
+    bod,
+    tmap,
+    pmap,
+    minv,
+    eli,
+    elf,
+    ftab,
+    ftab_n,
+    coi,
+    cof,
+    stoff,
+    bst,
+    eidx,
+    ecoef,
+    etps,
+    etpr,
+    etpc,
+    etvs,
+    etvr,
+    etvc,
+    trk,
+    start,
+    step,
+    ndof,
+    dx,
+    cout,
+    record,
+    work,
+):
     """Right-hand side dx/dt of the assembled model; fills ``cout`` when ``record`` is True.
 
     Returns the largest |lateral displacement of a wheel relative to its rail| [m].
     """
     nb = bod.shape[0]
     nst = stoff.shape[0]
-    full = work[0:6 * nb]
-    fullv = work[6 * nb:12 * nb]
-    force = work[12 * nb:18 * nb]
+    full = work[0 : 6 * nb]
+    fullv = work[6 * nb : 12 * nb]
+    force = work[12 * nb : 18 * nb]
     o1 = 18 * nb
-    mc = work[o1 + 24:o1 + 36]
-    gen = work[o1 + 36:o1 + 36 + ndof]
+    mc = work[o1 + 24 : o1 + 36]
+    gen = work[o1 + 36 : o1 + 36 + ndof]
     o2 = o1 + 36 + ndof
-    stv = work[o2:o2 + nst * N_TRACK_ROWS].reshape((nst, N_TRACK_ROWS))
+    stv = work[o2 : o2 + nst * N_TRACK_ROWS].reshape((nst, N_TRACK_ROWS))
     for k in range(6 * nb):
         full[k] = 0.0
         fullv[k] = 0.0
@@ -278,15 +319,14 @@ def rhs(t, x, speed, bod, tmap, pmap, minv, eli, elf, ftab, ftab_n, coi, cof, st
         dx[2 * ndof + k] = 0.0
     for e in range(eli.shape[0]):
         typ = eli[e, 0]
-        bi = eli[e, 1]
-        bj = eli[e, 2]
-        ax = eli[e, 3]
-        ui, vi = _axis_motion(full, fullv, bi, elf[e, 0], elf[e, 1], elf[e, 2], bod, bst[bi],
-                              eli[e, 5], stv, speed, ax)
-        uj, vj = _axis_motion(full, fullv, bj, elf[e, 3], elf[e, 4], elf[e, 5], bod,
-                              bst[bj] if bj >= 0 else 0, eli[e, 6], stv, speed, ax)
-        d = ui - uj
-        dd = vi - vj
+        d = 0.0
+        dd = 0.0
+        for k in range(6):
+            d += ecoef[e, k] * full[eidx[e, k]]
+            dd += ecoef[e, k] * fullv[eidx[e, k]]
+        for k in range(10):
+            d += etpc[e, k] * stv[etps[e, k], etpr[e, k]]
+            dd += speed * etvc[e, k] * stv[etvs[e, k], etvr[e, k]]
         f = 0.0
         if typ == E_TRANSLATIONAL or typ == E_ROTATIONAL:
             f = elf[e, 6] * d + elf[e, 7] * dd
@@ -296,8 +336,8 @@ def rhs(t, x, speed, bod, tmap, pmap, minv, eli, elf, ftab, ftab_n, coi, cof, st
             k = 2 * ndof + eli[e, 4]
             f = elf[e, 6] * (d - x[k])
             dx[k] = f / elf[e, 7]
-        _apply(force, bi, ax, elf[e, 0], elf[e, 1], elf[e, 2], -f)
-        _apply(force, bj, ax, elf[e, 3], elf[e, 4], elf[e, 5], f)
+        for k in range(6):
+            force[eidx[e, k]] -= f * ecoef[e, k]
     ymax = 0.0
     for c in range(coi.shape[0]):
         b = coi[c, 0]
@@ -474,8 +514,40 @@ def work_size(nb, ndof, nst):
 
 
 @njit(cache=True)
-def integrate(x0, t0, h, nsteps, decim, speed, bod, tmap, pmap, minv, eli, elf, ftab,
-              ftab_n, coi, cof, stoff, bst, acc, trk, start, step, ndof, ylimit):
+def integrate(
+    x0,
+    t0,
+    h,
+    nsteps,
+    decim,
+    speed,
+    bod,
+    tmap,
+    pmap,
+    minv,
+    eli,
+    elf,
+    ftab,
+    ftab_n,
+    coi,
+    cof,
+    stoff,
+    bst,
+    eidx,
+    ecoef,
+    etps,
+    etpr,
+    etpc,
+    etvs,
+    etvr,
+    etvc,
+    acc,
+    trk,
+    start,
+    step,
+    ndof,
+    ylimit,
+):
     """Fixed-step RK4 from t0 with step h; store every ``decim``-th step.
 
     Returns (time, states, contact outputs, accelerometers, status, stop time, n stored).
@@ -499,28 +571,183 @@ def integrate(x0, t0, h, nsteps, decim, speed, bod, tmap, pmap, minv, eli, elf, 
     status = ST_OK
     t = t0
     stored = 0
-    rhs(t, x, speed, bod, tmap, pmap, minv, eli, elf, ftab, ftab_n, coi, cof, stoff, bst, trk,
-        start, step, ndof, k1, cwork, True, work)
+    rhs(
+        t,
+        x,
+        speed,
+        bod,
+        tmap,
+        pmap,
+        minv,
+        eli,
+        elf,
+        ftab,
+        ftab_n,
+        coi,
+        cof,
+        stoff,
+        bst,
+        eidx,
+        ecoef,
+        etps,
+        etpr,
+        etpc,
+        etvs,
+        etvr,
+        etvc,
+        trk,
+        start,
+        step,
+        ndof,
+        k1,
+        cwork,
+        True,
+        work,
+    )
     _accelerometers(t, x, k1, speed, bod, tmap, acc, trk, start, step, ndof, accs[0])
     times[0] = t
     states[0] = x
     couts[0] = cwork
     stored = 1
     for it in range(1, nsteps + 1):
-        rhs(t, x, speed, bod, tmap, pmap, minv, eli, elf, ftab, ftab_n, coi, cof, stoff,
-            bst, trk, start, step, ndof, k1, cdum, False, work)
+        rhs(
+            t,
+            x,
+            speed,
+            bod,
+            tmap,
+            pmap,
+            minv,
+            eli,
+            elf,
+            ftab,
+            ftab_n,
+            coi,
+            cof,
+            stoff,
+            bst,
+            eidx,
+            ecoef,
+            etps,
+            etpr,
+            etpc,
+            etvs,
+            etvr,
+            etvc,
+            trk,
+            start,
+            step,
+            ndof,
+            k1,
+            cdum,
+            False,
+            work,
+        )
         for k in range(ns):
             xt[k] = x[k] + 0.5 * h * k1[k]
-        rhs(t + 0.5 * h, xt, speed, bod, tmap, pmap, minv, eli, elf, ftab, ftab_n, coi, cof,
-            stoff, bst, trk, start, step, ndof, k2, cdum, False, work)
+        rhs(
+            t + 0.5 * h,
+            xt,
+            speed,
+            bod,
+            tmap,
+            pmap,
+            minv,
+            eli,
+            elf,
+            ftab,
+            ftab_n,
+            coi,
+            cof,
+            stoff,
+            bst,
+            eidx,
+            ecoef,
+            etps,
+            etpr,
+            etpc,
+            etvs,
+            etvr,
+            etvc,
+            trk,
+            start,
+            step,
+            ndof,
+            k2,
+            cdum,
+            False,
+            work,
+        )
         for k in range(ns):
             xt[k] = x[k] + 0.5 * h * k2[k]
-        rhs(t + 0.5 * h, xt, speed, bod, tmap, pmap, minv, eli, elf, ftab, ftab_n, coi, cof,
-            stoff, bst, trk, start, step, ndof, k3, cdum, False, work)
+        rhs(
+            t + 0.5 * h,
+            xt,
+            speed,
+            bod,
+            tmap,
+            pmap,
+            minv,
+            eli,
+            elf,
+            ftab,
+            ftab_n,
+            coi,
+            cof,
+            stoff,
+            bst,
+            eidx,
+            ecoef,
+            etps,
+            etpr,
+            etpc,
+            etvs,
+            etvr,
+            etvc,
+            trk,
+            start,
+            step,
+            ndof,
+            k3,
+            cdum,
+            False,
+            work,
+        )
         for k in range(ns):
             xt[k] = x[k] + h * k3[k]
-        rhs(t + h, xt, speed, bod, tmap, pmap, minv, eli, elf, ftab, ftab_n, coi, cof,
-            stoff, bst, trk, start, step, ndof, k4, cdum, False, work)
+        rhs(
+            t + h,
+            xt,
+            speed,
+            bod,
+            tmap,
+            pmap,
+            minv,
+            eli,
+            elf,
+            ftab,
+            ftab_n,
+            coi,
+            cof,
+            stoff,
+            bst,
+            eidx,
+            ecoef,
+            etps,
+            etpr,
+            etpc,
+            etvs,
+            etvr,
+            etvc,
+            trk,
+            start,
+            step,
+            ndof,
+            k4,
+            cdum,
+            False,
+            work,
+        )
         bad = False
         for k in range(ns):
             x[k] += h / 6.0 * (k1[k] + 2.0 * k2[k] + 2.0 * k3[k] + k4[k])
@@ -531,10 +758,40 @@ def integrate(x0, t0, h, nsteps, decim, speed, bod, tmap, pmap, minv, eli, elf, 
             status = ST_NAN
             break
         if it % decim == 0:
-            ymax = rhs(t, x, speed, bod, tmap, pmap, minv, eli, elf, ftab, ftab_n, coi, cof,
-                       stoff, bst, trk, start, step, ndof, k1, cwork, True, work)
-            _accelerometers(t, x, k1, speed, bod, tmap, acc, trk, start, step, ndof,
-                            accs[stored])
+            ymax = rhs(
+                t,
+                x,
+                speed,
+                bod,
+                tmap,
+                pmap,
+                minv,
+                eli,
+                elf,
+                ftab,
+                ftab_n,
+                coi,
+                cof,
+                stoff,
+                bst,
+                eidx,
+                ecoef,
+                etps,
+                etpr,
+                etpc,
+                etvs,
+                etvr,
+                etvc,
+                trk,
+                start,
+                step,
+                ndof,
+                k1,
+                cwork,
+                True,
+                work,
+            )
+            _accelerometers(t, x, k1, speed, bod, tmap, acc, trk, start, step, ndof, accs[stored])
             times[stored] = t
             states[stored] = x
             couts[stored] = cwork
@@ -546,8 +803,36 @@ def integrate(x0, t0, h, nsteps, decim, speed, bod, tmap, pmap, minv, eli, elf, 
 
 
 @njit(cache=True)
-def jacobian(t, x, speed, bod, tmap, pmap, minv, eli, elf, ftab, ftab_n, coi, cof, stoff,
-             bst, trk, start, step, ndof, eps):
+def jacobian(
+    t,
+    x,
+    speed,
+    bod,
+    tmap,
+    pmap,
+    minv,
+    eli,
+    elf,
+    ftab,
+    ftab_n,
+    coi,
+    cof,
+    stoff,
+    bst,
+    eidx,
+    ecoef,
+    etps,
+    etpr,
+    etpc,
+    etvs,
+    etvr,
+    etvc,
+    trk,
+    start,
+    step,
+    ndof,
+    eps,
+):
     """Central-difference Jacobian of the right-hand side at state x [1/s and 1/s^2]."""
     ns = x.shape[0]
     jac = np.zeros((ns, ns))
@@ -558,11 +843,73 @@ def jacobian(t, x, speed, bod, tmap, pmap, minv, eli, elf, ftab, ftab_n, coi, co
     work = np.zeros(work_size(bod.shape[0], ndof, stoff.shape[0]))
     for k in range(ns):
         xp[k] = x[k] + eps
-        rhs(t, xp, speed, bod, tmap, pmap, minv, eli, elf, ftab, ftab_n, coi, cof, stoff,
-            bst, trk, start, step, ndof, fp, cdum, False, work)
+        rhs(
+            t,
+            xp,
+            speed,
+            bod,
+            tmap,
+            pmap,
+            minv,
+            eli,
+            elf,
+            ftab,
+            ftab_n,
+            coi,
+            cof,
+            stoff,
+            bst,
+            eidx,
+            ecoef,
+            etps,
+            etpr,
+            etpc,
+            etvs,
+            etvr,
+            etvc,
+            trk,
+            start,
+            step,
+            ndof,
+            fp,
+            cdum,
+            False,
+            work,
+        )
         xp[k] = x[k] - eps
-        rhs(t, xp, speed, bod, tmap, pmap, minv, eli, elf, ftab, ftab_n, coi, cof, stoff,
-            bst, trk, start, step, ndof, fm, cdum, False, work)
+        rhs(
+            t,
+            xp,
+            speed,
+            bod,
+            tmap,
+            pmap,
+            minv,
+            eli,
+            elf,
+            ftab,
+            ftab_n,
+            coi,
+            cof,
+            stoff,
+            bst,
+            eidx,
+            ecoef,
+            etps,
+            etpr,
+            etpc,
+            etvs,
+            etvr,
+            etvc,
+            trk,
+            start,
+            step,
+            ndof,
+            fm,
+            cdum,
+            False,
+            work,
+        )
         xp[k] = x[k]
         for r in range(ns):
             jac[r, k] = (fp[r] - fm[r]) / (2.0 * eps)
@@ -570,8 +917,40 @@ def jacobian(t, x, speed, bod, tmap, pmap, minv, eli, elf, ftab, ftab_n, coi, co
 
 
 @njit(cache=True)
-def integrate_batch(x0, t0, h, nsteps, decim, speed, bod, tmap, pmap, minv, eli, elf, ftab,
-                    ftab_n, coi, cof, stoff, bst, acc, trk, start, step, ndof, ylimit):
+def integrate_batch(
+    x0,
+    t0,
+    h,
+    nsteps,
+    decim,
+    speed,
+    bod,
+    tmap,
+    pmap,
+    minv,
+    eli,
+    elf,
+    ftab,
+    ftab_n,
+    coi,
+    cof,
+    stoff,
+    bst,
+    eidx,
+    ecoef,
+    etps,
+    etpr,
+    etpc,
+    etvs,
+    etvr,
+    etvc,
+    acc,
+    trk,
+    start,
+    step,
+    ndof,
+    ylimit,
+):
     """Run a batch of designs of one topology; per-design arrays carry a leading axis.
 
     ``bod``, ``minv``, ``elf``, ``cof`` are stacked (n_designs, ...); all else is shared.
@@ -590,8 +969,39 @@ def integrate_batch(x0, t0, h, nsteps, decim, speed, bod, tmap, pmap, minv, eli,
     stored = np.zeros(nd, dtype=np.int64)
     for d in range(nd):
         ti, st, co, ac, s_, t_, n_ = integrate(
-            x0, t0, h, nsteps, decim, speed, bod[d], tmap, pmap, minv[d], eli, elf[d], ftab,
-            ftab_n, coi, cof[d], stoff, bst, acc, trk, start, step, ndof, ylimit)
+            x0,
+            t0,
+            h,
+            nsteps,
+            decim,
+            speed,
+            bod[d],
+            tmap,
+            pmap,
+            minv[d],
+            eli,
+            elf[d],
+            ftab,
+            ftab_n,
+            coi,
+            cof[d],
+            stoff,
+            bst,
+            eidx,
+            ecoef,
+            etps,
+            etpr,
+            etpc,
+            etvs,
+            etvr,
+            etvc,
+            acc,
+            trk,
+            start,
+            step,
+            ndof,
+            ylimit,
+        )
         times[d] = ti
         states[d] = st
         couts[d] = co

@@ -113,10 +113,14 @@ def _output(model: AssembledModel, speed: float, s0: float, t0: float, times, st
     )
 
 
+def _lin(a: dict) -> tuple:
+    return tuple(a[k] for k in ("eidx", "ecoef", "etps", "etpr", "etpc", "etvs", "etvr", "etvc"))
+
+
 def _args(model: AssembledModel):
     a = model.arrays
     return (a["bod"], a["tmap"], a["pmap"], a["minv"], a["eli"], a["elf"], a["ftab"],
-            a["ftab_n"], a["coi"], a["cof"], a["stoff"], a["bst"], a["acc"], model.trk,
+            a["ftab_n"], a["coi"], a["cof"], a["stoff"], a["bst"], *_lin(a), a["acc"], model.trk,
             model.track_start, model.track_step, model.ndof)
 
 
@@ -208,7 +212,7 @@ def run_batch(models: list[AssembledModel], speed: float, duration: float, solve
     times, states, couts, accs, status, tstop, stored = kernels.integrate_batch(
         np.zeros(ref.nstate), t0, h, nsteps, decim, float(speed), stack["bod"], a["tmap"],
         a["pmap"], stack["minv"], a["eli"], stack["elf"], a["ftab"], a["ftab_n"], a["coi"],
-        stack["cof"], a["stoff"], a["bst"], a["acc"], ref.trk, ref.track_start,
+        stack["cof"], a["stoff"], a["bst"], *_lin(a), a["acc"], ref.trk, ref.track_start,
         ref.track_step, ref.ndof, limit)
     out = []
     for d, m in enumerate(models):
@@ -223,13 +227,13 @@ def evaluate_rhs(model: AssembledModel, speed: float, state: np.ndarray, distanc
                  record: bool = False) -> tuple[np.ndarray, np.ndarray]:
     """State derivative and contact outputs at one state, with the vehicle reference at
     ``distance`` [m] on the track (returns (dx/dt [SI], contact outputs (nc, 2, 10)))."""
-    (bod, tmap, pmap, minv, eli, elf, ftab, ftab_n, coi, cof, stoff, bst, acc, trk, start,
-     step, ndof) = _args(model)
+    args = _args(model)
+    bod, coi, stoff, ndof = args[0], args[8], args[10], args[-1]
     dx = np.zeros(model.nstate)
     cout = np.zeros((coi.shape[0], 2, N_CONTACT_OUT))
     work = np.zeros(kernels.work_size(bod.shape[0], ndof, stoff.shape[0]))
-    kernels.rhs(distance / speed, np.asarray(state, dtype=float), float(speed), bod, tmap, pmap,
-                minv, eli, elf, ftab, ftab_n, coi, cof, stoff, bst, trk, start, step, ndof, dx,
+    no_acc = args[:20] + args[21:]  # the right-hand side takes no accelerometer table
+    kernels.rhs(distance / speed, np.asarray(state, dtype=float), float(speed), *no_acc, dx,
                 cout, record, work)
     return dx, cout
 

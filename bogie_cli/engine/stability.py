@@ -76,7 +76,9 @@ def state_matrix(model: AssembledModel, speed: float, eps: float = 1e-7) -> np.n
     a = lin.arrays
     return kernels.jacobian(0.0, np.zeros(lin.nstate), float(speed), a["bod"], a["tmap"],
                             a["pmap"], a["minv"], a["eli"], a["elf"], a["ftab"], a["ftab_n"],
-                            a["coi"], a["cof"], a["stoff"], a["bst"], lin.trk,
+                            a["coi"], a["cof"], a["stoff"], a["bst"],
+                            *(a[k] for k in ("eidx", "ecoef", "etps", "etpr", "etpc", "etvs",
+                                             "etvr", "etvc")), lin.trk,
                             lin.track_start, lin.track_step, lin.ndof, eps)
 
 

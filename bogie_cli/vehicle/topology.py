@@ -298,6 +298,7 @@ class Topology:
             for e, row in enumerate(self.eli)]
         coi = [list(row) + [station(self.bodies[row[0]][4] + self.cof[c][C_PX])]
                for c, row in enumerate(self.coi)]
+        lin = _element_linear_maps(self, eli)
         return {
             "stoff": np.asarray(stations, dtype=float),
             "bst": bst,
@@ -312,4 +313,86 @@ class Topology:
             "coi": np.asarray(coi, dtype=np.int64).reshape(-1, 5),
             "cof": np.asarray(self.cof, dtype=float).reshape(-1, N_CONTACT_PARAMS),
             "acc": np.asarray(self.accelerometers, dtype=float).reshape(-1, 4),
+            **lin,
         }
+
+
+def _element_linear_maps(topo: Topology, eli: list) -> dict[str, np.ndarray]:
+    """Sparse linear maps of the element deflections (the kernel's hot path).
+
+    The deflection d = u_i - u_j along the element axis is linear in the full body coordinates
+    and in the track rows at the element's stations (small-angle kinematics), so it is compiled
+    here into coefficient lists: ``eidx/ecoef`` (ne, 6) on the full coordinates (also the
+    virtual-work map of the element force back to the bodies) and ``etp*`` / ``etv*`` (ne, 10)
+    on the station track rows for the displacement and (times V) the velocity.
+    """
+    from bogie_cli.vehicle.codes import TR_CANT, TR_DCANT, TR_HEADING, TR_KAPPA, TR_LATERAL
+
+    ne = len(eli)
+    eidx = np.zeros((ne, 6), dtype=np.int64)
+    ecoef = np.zeros((ne, 6))
+    tp = np.zeros((3, ne, 10))
+    tv = np.zeros((3, ne, 10))
+    for e, row in enumerate(eli):
+        ax = row[3]
+        kc = 0
+        kp = 0
+        kv = 0
+        for end, (b, off, st) in enumerate(((row[1], 0, row[5]), (row[2], 3, row[6]))):
+            if b < 0:
+                continue
+            sg = 1.0 if end == 0 else -1.0
+            px, py, pz = topo.elf[e][off:off + 3]
+            stb = _body_station(topo, b, eli)
+            stp = st
+            h = topo.bodies[b][5] + pz
+            o = 6 * b
+            full_terms = {0: [(o, 1.0), (o + 4, pz), (o + 5, -py)],
+                          1: [(o + 1, 1.0), (o + 5, px), (o + 3, -pz)],
+                          2: [(o + 2, 1.0), (o + 3, py), (o + 4, -px)]}.get(ax, [(o + ax, 1.0)])
+            pos = {0: [(stp, TR_HEADING, py), (stb, TR_HEADING, -py)],
+                   1: [(stp, TR_LATERAL, -1.0), (stb, TR_LATERAL, 1.0), (stb, TR_HEADING, px),
+                       (stp, TR_CANT, h), (stb, TR_CANT, -h)],
+                   2: [(stp, TR_CANT, -py), (stb, TR_CANT, py)],
+                   3: [(stp, TR_CANT, -1.0), (stb, TR_CANT, 1.0)],
+                   4: [],
+                   5: [(stp, TR_HEADING, -1.0), (stb, TR_HEADING, 1.0)]}[ax]
+            vel = {0: [(stp, TR_KAPPA, py), (stb, TR_KAPPA, -py)],
+                   1: [(stp, TR_HEADING, -1.0), (stb, TR_HEADING, 1.0), (stb, TR_KAPPA, px),
+                       (stp, TR_DCANT, h), (stb, TR_DCANT, -h)],
+                   2: [(stp, TR_DCANT, -py), (stb, TR_DCANT, py)],
+                   3: [(stp, TR_DCANT, -1.0), (stb, TR_DCANT, 1.0)],
+                   4: [],
+                   5: [(stp, TR_KAPPA, -1.0), (stb, TR_KAPPA, 1.0)]}[ax]
+            for fi, cf in full_terms:
+                eidx[e, kc] = fi
+                ecoef[e, kc] = sg * cf
+                kc += 1
+            for stn, trow, cf in pos:
+                tp[:, e, kp] = (stn, trow, sg * cf)
+                kp += 1
+            for stn, trow, cf in vel:
+                tv[:, e, kv] = (stn, trow, sg * cf)
+                kv += 1
+    return {"eidx": eidx, "ecoef": ecoef,
+            "etps": tp[0].astype(np.int64), "etpr": tp[1].astype(np.int64), "etpc": tp[2],
+            "etvs": tv[0].astype(np.int64), "etvr": tv[1].astype(np.int64), "etvc": tv[2]}
+
+
+def _body_station(topo: Topology, b: int, eli: list) -> int:
+    """Station index of a body reference (bodies are registered first, in order)."""
+    return _station_of_body_cache(topo)[b]
+
+
+def _station_of_body_cache(topo: Topology) -> list[int]:
+    stations: list[float] = []
+    out = []
+    for body in topo.bodies:
+        for k, v in enumerate(stations):
+            if abs(v - body[4]) < 1e-9:
+                out.append(k)
+                break
+        else:
+            stations.append(body[4])
+            out.append(len(stations) - 1)
+    return out
