@@ -1,0 +1,104 @@
+"""End-to-end runs of ``bogie contact``."""
+
+from __future__ import annotations
+
+import json
+import subprocess
+from pathlib import Path
+
+import numpy as np
+import pytest
+from typer.testing import CliRunner
+
+from bogie_cli.cli.main import app
+
+REPO = Path(__file__).resolve().parents[2]
+WHEEL = REPO / "profiles" / "s1002_wheel_mbench_v3.prw"
+RAIL = REPO / "profiles" / "uic60_rail_mbench_v3_canted_1in40.prr"
+EN_WHEEL = REPO / "profiles" / "en15302_wheel_profile_A.dat"
+EN_RAIL = REPO / "profiles" / "en15302_rail_profile_A.dat"
+
+runner = CliRunner()
+
+
+def test_json_arrays_and_conicity():
+    result = runner.invoke(app, ["contact", str(WHEEL), str(RAIL), "--inclination", "none",
+                                 "--points", "81", "--json"])
+    assert result.exit_code == 0, result.output
+    doc = json.loads(result.stdout)
+    for key in ("y", "rolling_radius_difference", "contact_angle_left", "contact_angle_right"):
+        assert len(doc[key]) == 81
+    cone = doc["equivalent_conicity"]
+    assert len(cone["amplitude"]) == len(cone["value"]) == 66
+    assert cone["amplitude"][0] == pytest.approx(0.001)
+    assert doc["units"]["y"] == "m"
+    # symmetric pair: Delta r odd (1e-9 m, see tests/validation/test_contact_geometry.py)
+    dr = np.array(doc["rolling_radius_difference"])
+    assert np.allclose(dr, -dr[::-1], atol=1e-9)
+    # A-2.2 geometry: the left flange jump lies between 6.0 and 6.5 mm (Manchester benchmark)
+    jump = doc["flange_jump_left"]
+    assert 0.0060 - 1e-12 <= jump[0] and jump[1] <= 0.0065 + 1e-12
+
+
+def test_en15302_e1_through_the_cli(tmp_path):
+    # EN 15302 case E1 (REFERENCES): tan(gamma_e) = 0.188 at 3 mm, band +-0.05; the CLI must pass
+    # the two-column files, the gauge and the zero-roll reference setting through.
+    result = runner.invoke(app, ["contact", str(EN_WHEEL), str(EN_RAIL), "--gauge", "1.43516",
+                                 "--inclination", "none", "--no-roll", "--points", "201",
+                                 "--json"])
+    assert result.exit_code == 0, result.output
+    cone = json.loads(result.stdout)["equivalent_conicity"]
+    k = int(np.argmin(np.abs(np.array(cone["amplitude"]) - 0.003)))
+    assert cone["value"][k] == pytest.approx(0.188, abs=0.05)
+
+
+def test_csv_one_row_per_y_and_plot(tmp_path):
+    png = tmp_path / "contact.png"
+    result = runner.invoke(app, ["contact", str(WHEEL), str(RAIL), "--inclination", "none",
+                                 "--points", "21", "--y-max", "0.008", "--csv", "--plot",
+                                 str(png)])
+    assert result.exit_code == 0, result.output
+    lines = result.stdout.strip().splitlines()
+    assert lines[0].startswith("y [m],rolling_radius_difference [m]")
+    assert len(lines) == 22
+    first = lines[1].split(",")
+    assert float(first[0]) == pytest.approx(-0.008)
+    assert png.exists() and png.stat().st_size > 10_000
+
+
+def test_summary_output():
+    result = runner.invoke(app, ["contact", str(WHEEL), str(RAIL), "--inclination", "none",
+                                 "--points", "41"])
+    assert result.exit_code == 0, result.output
+    assert "equivalent conicity" in result.stdout
+    assert "amplitude 0.0030 m" in result.stdout
+
+
+@pytest.mark.parametrize("args, word", [
+    (["--inclination", "1:0"], "inclination"),
+    (["--gauge", "-1"], "gauge"),
+    (["--points", "2"], "points"),
+    (["--json", "--csv"], "--json"),
+])
+def test_bad_options_exit_2(bogie, args, word):
+    code, _, err = bogie("contact", WHEEL, RAIL, *args)
+    assert code == 2
+    assert word in err
+
+
+def test_malformed_profile_exit_2(bogie, tmp_path):
+    bad = tmp_path / "bad.dat"
+    bad.write_text("0 0\n1 nan\n")
+    code, _, err = bogie("contact", bad, RAIL)
+    assert code == 2
+    assert "bad.dat" in err
+
+
+def test_missing_file_subprocess_exit_2(tmp_path):
+    exe = REPO / ".venv" / "bin" / "bogie"
+    if not exe.exists():
+        pytest.skip("console script not installed in .venv")
+    proc = subprocess.run([str(exe), "contact", str(tmp_path / "missing.prw"), str(RAIL)],
+                          capture_output=True, text=True, timeout=300)
+    assert proc.returncode == 2
+    assert "missing.prw" in proc.stderr and "Traceback" not in proc.stderr
