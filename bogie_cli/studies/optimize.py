@@ -75,7 +75,7 @@ KNOWN_METRIC_UNITS = {
     "comfort.nmv": "1",
     "safety.track_shift_force": "N",
     "safety.derailment_quotient": "1",
-    "safety.stability_rms": "m/s^2",
+    "safety.stability_rms": "N",
     "wear.energy_rms": "N",
 }
 

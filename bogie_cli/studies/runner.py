@@ -214,6 +214,15 @@ def _worker_initializer(cache_dir: str | None) -> None:
         os.environ.setdefault("NUMBA_CACHE_DIR", cache_dir)
 
 
+def _warm_worker(seconds: float) -> int:
+    # Import the evaluators (numpy, numba cache) and hold the worker long enough that the pool
+    # starts every worker instead of reusing the first one.
+    import bogie_cli.studies.problems  # noqa: F401
+
+    time.sleep(seconds)
+    return os.getpid()
+
+
 class JobRunner:
     """Evaluate batches of jobs on one executor, resubmitting jobs lost with a dead worker.
 
@@ -300,6 +309,21 @@ class JobRunner:
                 raise InputError("the dask executor needs --scheduler or --scheduler-file.")
             self._own_client = True
         return self._client
+
+    def warm_up(self, seconds: float = 0.5) -> int:
+        """Start every worker and import the evaluators; returns how many distinct workers ran.
+
+        Parameters
+        ----------
+        seconds : float
+            Time each warm-up task holds its worker [s].
+        """
+        count = self.workers
+        if self.kind == "dask":
+            info = self._dask_client().scheduler_info()
+            count = max(1, len(info.get("workers", {})))
+        futures = [self.executor.submit(_warm_worker, seconds) for _ in range(count)]
+        return len({f.result() for f in futures})
 
     def describe(self) -> str:
         """One-line description of the executor, for provenance."""

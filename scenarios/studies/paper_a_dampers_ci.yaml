@@ -1,0 +1,23 @@
+# CI-sized variant of paper_a_dampers.yaml: population 8, 3 generations, short runs
+# (tangent 300 m; curve 500 m, which reaches 150 m into the transition into the curve).
+# bogie optimize scenarios/studies/paper_a_dampers_ci.yaml -o paper_a_ci.h5
+kind: optimize
+description: Paper A (CI size) - lateral primary and secondary dampers
+scenarios:
+  - {path: ../default.yaml, name: tangent, overrides: {distance: 300.0}}
+  - {path: ../curve_r1200.yaml, name: curve, overrides: {distance: 500.0}}
+variables:
+  - {name: primary_lateral_damping, path: vehicle.primary.lateral.damping,
+     lower: 5.0e2, upper: 5.0e4, log_scale: true, units: N s/m}
+  - {name: secondary_lateral_damping, path: vehicle.secondary.lateral.damping,
+     lower: 5.0e3, upper: 1.0e5, log_scale: true, units: N s/m}
+objectives:
+  - {metric: comfort.nmv, units: "1"}
+  - {metric: safety.track_shift_force, units: N}
+thresholds:
+  - {metric: safety.derailment_quotient, max: 0.8, units: "1"}
+  - {metric: safety.stability_rms, max: 2.3e4, units: N}
+algorithm:
+  population: 8
+  generations: 3
+  seed: 1
