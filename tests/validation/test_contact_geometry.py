@@ -202,3 +202,37 @@ def test_parse_inclination_and_bad_input():
         contact_geometry(_cone_wheel(), _circle_rail(), gauge=-1.0)
     with pytest.raises(InputError):
         contact_geometry(_circle_rail(), _circle_rail())  # a rail given as the wheel
+
+
+def test_different_left_and_right_wheels_and_rails():
+    # Analytic: cones of slopes l1 (left) and l2 (right) with tape-circle radii r1, r2, zero
+    # roll: the contact on each crown stays where the crown slope equals the cone slope, so the
+    # wheel contact moves by -y (left) and +y (right) along the cone: r_i = r0_i - l_i s_i and
+    # d(Delta r)/dy = l1 + l2 exactly (1e-12 m on the radii: same formula, rounding only).
+    s = np.linspace(-0.04, 0.05, 901)
+    left = Profile(s, -0.05 * s, kind="wheel", name="cone 1:20")
+    right = Profile(s, -0.025 * s, kind="wheel", name="cone 1:40")
+    y = np.linspace(-0.003, 0.003, 7)
+    g = contact_geometry(left, _circle_rail(), wheel_right=right, rail_right=_circle_rail(),
+                         wheel_radius=0.46, wheel_radius_right=0.455, inclination=0.0,
+                         lateral_displacement=y, wheelset_roll=False)
+    t = g.table
+    sl, sr = g.wheel_profile_coordinate[:, 0], g.wheel_profile_coordinate[:, 1]
+    assert np.allclose(t.rolling_radius[:, 0], 0.46 - 0.05 * sl, atol=1e-12)
+    assert np.allclose(t.rolling_radius[:, 1], 0.455 - 0.025 * sr, atol=1e-12)
+    # and Delta r grows with slope l1 + l2 (each wheel's contact moves by y along its cone)
+    slope = np.polyfit(y, t.rolling_radius_difference, 1)[0]
+    assert slope == pytest.approx(0.05 + 0.025, rel=1e-6)
+    assert t.rolling_radius_difference[3] == pytest.approx(
+        0.46 - 0.455 - 0.05 * sl[3] + 0.025 * sr[3], abs=1e-12)
+
+
+def test_placed_rail_gauge_point_and_top():
+    # Placement contract shared with contact.ecfa: gauge point at gauge/2 (1e-9 m), top at 0.
+    from bogie_cli.contact.geometry import place_rail
+
+    rail = read_profile(PROFILES / "en15302_rail_profile_A.dat", kind="rail")
+    for incl in (0.0, math.atan(1 / 40), math.atan(1 / 20)):
+        placed = place_rail(rail, 1.435, incl)
+        assert placed.gauge_point() == pytest.approx(0.7175, abs=1e-9)
+        assert placed.rail_top()[1] == pytest.approx(0.0, abs=1e-12)
