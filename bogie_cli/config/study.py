@@ -149,6 +149,10 @@ class ProblemReference(StrictModel):
         description="Variables' [lower, upper] box in which the evaluator returns NaN "
         "(testing aid), in the variables' units [SI]",
     )
+    delay: float = Field(
+        0.0, ge=0, le=60,
+        description="Time each evaluation sleeps, to mimic a simulation (testing aid) [s]",
+    )
 
 
 class DesignVariable(StrictModel):

@@ -188,6 +188,8 @@ class Formulation:
                 options["diverge_box"] = {k: tuple(v) for k, v in problem.diverge_box.items()}
             if problem.nan_box:
                 options["nan_box"] = {k: tuple(v) for k, v in problem.nan_box.items()}
+            if problem.delay > 0:
+                options["delay"] = problem.delay
             evaluators = (EvaluatorSpec.problem(problem.name, **options),)
             names: tuple[str, ...] = ("problem",)
             if study.objectives is None:

@@ -146,6 +146,7 @@ def evaluate_problem(
     n_var: int | None = None,
     diverge_box: Mapping[str, Any] | None = None,
     nan_box: Mapping[str, Any] | None = None,
+    delay: float = 0.0,
 ) -> dict[str, float]:
     """Evaluate a built-in problem for one design given as ``{"x1": ..., "x2": ...}``.
 
@@ -162,6 +163,8 @@ def evaluate_problem(
     diverge_box, nan_box : Mapping, optional
         ``{variable: (lower, upper)}``: inside the box the evaluator raises
         :class:`SimulationDiverged`, or returns NaN metrics (fault injection for tests) [1].
+    delay : float
+        Time the evaluation sleeps, to mimic the cost of a simulation (testing aid) [s].
 
     Raises
     ------
@@ -174,6 +177,8 @@ def evaluate_problem(
     if missing:
         raise InputError(f"problem '{name}' needs values for {', '.join(missing)}.",
                          field="variables")
+    if delay > 0:
+        time.sleep(delay)
     if _inside(overrides, diverge_box):
         raise SimulationDiverged("design inside the problem's diverge_box (fault injection)", 0.0)
     metrics = problem_metrics(name, np.array([float(overrides[n]) for n in names]))
