@@ -382,7 +382,9 @@ def contact_geometry(
     Returns
     -------
     ContactGeometry
-        Table and details; rows where no rigid contact exists (wheel off the rail) are NaN.
+        Table and details; rows where no tangent contact exists (the contact would lie at the
+        end of a profile's fitted range: the wheel has run off the rail or over the flange)
+        are NaN.
     """
     wheel_right = wheel_left if wheel_right is None else wheel_right
     rail_right = rail_left if rail_right is None else rail_right
@@ -452,6 +454,20 @@ def contact_geometry(
     )
     centred = out[-1].copy()
     out = out[:-1]
+    # A contact at the end of a fitted range (the wheel or rail edge, or where a side face was
+    # cut off) is not a tangent contact: the wheel has run off the profile. Such rows are NaN.
+    edge = 2.0 * grid_step
+    off = np.zeros(ys.size, dtype=bool)
+    for side, sigma in ((0, 1.0), (1, -1.0)):
+        sc = out[:, 2 + side]
+        lo, hi = wheels[side].lateral_range
+        off |= (sc - lo < edge) | (hi - sc < edge)
+        rho_c = wheels[side].height_at(np.where(np.isfinite(sc), sc, 0.0))
+        Y = sigma * (offsets[side] + sc)
+        u = sigma * (ys + Y * np.cos(out[:, 0]) + (radii[side] + rho_c) * np.sin(out[:, 0]))
+        lo, hi = placed[side].lateral_range
+        off |= (u - lo < edge) | (hi - u < edge)
+    out[off, :] = np.nan
     phi, z = out[:, 0], out[:, 1] - centred[1]
     s = out[:, 2:4]
     n = ys.size

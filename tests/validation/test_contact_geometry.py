@@ -236,3 +236,14 @@ def test_placed_rail_gauge_point_and_top():
         placed = place_rail(rail, 1.435, incl)
         assert placed.gauge_point() == pytest.approx(0.7175, abs=1e-9)
         assert placed.rail_top()[1] == pytest.approx(0.0, abs=1e-12)
+
+
+def test_wheel_running_off_its_profile_gives_nan_rows():
+    # The cone is defined for s in [-40, 50] mm and its contact moves by -y: at y = 45 mm the
+    # contact would be past the wheel's edge, so that row is NaN and the others are finite.
+    y = np.array([0.0, 0.002, 0.045])
+    g = contact_geometry(_cone_wheel(), _circle_rail(), inclination=0.0, lateral_displacement=y,
+                         wheelset_roll=False)
+    assert np.all(np.isfinite(g.table.rolling_radius[:2]))
+    assert np.all(np.isnan(g.table.rolling_radius[2]))
+    assert np.isnan(g.table.wheelset_roll[2])
