@@ -383,7 +383,7 @@ def merge_parts(parts: Sequence[str | Path], output: str | Path, plan_path: str 
 # analyze
 
 
-def analyze_runs(runs_path: str | Path, output: str | Path, warn_stream=sys.stderr) -> dict:
+def analyze_runs(runs_path: str | Path, output: str | Path, warn_stream="stderr") -> dict:
     """Compute the indices from a runs file and write a ``bogie.gsa`` file.
 
     Parameters
@@ -392,8 +392,9 @@ def analyze_runs(runs_path: str | Path, output: str | Path, warn_stream=sys.stde
         Merged runs file.
     output : str or Path
         GSA result file to write.
-    warn_stream : file-like or None
-        Where M-DRM trust warnings are printed (stderr by default); None for silence.
+    warn_stream : file-like, "stderr" or None
+        Where M-DRM trust warnings are printed (the current ``sys.stderr`` by default); None for
+        silence.
 
     Returns
     -------
@@ -417,6 +418,8 @@ def analyze_runs(runs_path: str | Path, output: str | Path, warn_stream=sys.stde
                               "design table (different software version?).", file=str(runs_path))
     results = analyze_design(runs.study, design, values, runs.labels)
     write_analysis(output, runs, design, results)
+    if warn_stream == "stderr":
+        warn_stream = sys.stderr
     if warn_stream is not None:
         for result in results.values():
             for text in result["warnings"]:

@@ -1,0 +1,107 @@
+"""M-DRM against exact indices of product-form functions, through the real `bogie gsa` path.
+
+References (REFERENCES.md, "Study methods"): Sudret (2008) product, S_i = 25/91, S_Ti = 36/91
+("Multiplicative functions where M-DRM is exact"); product of lognormals, ln Y normal (closed
+form); Sobol' G with a = [78, 12, 0.5, 2, 97, 33] (section 2.2, analytic V_i = 1/(3(1+a_i)^2));
+Ishigami (section 2.1) for the cut-point warning.
+"""
+
+from __future__ import annotations
+
+import math
+from pathlib import Path
+
+import numpy as np
+import pytest
+from typer.testing import CliRunner
+
+from bogie_cli.cli.main import app
+from bogie_cli.studies import test_functions as tf
+from bogie_cli.studies.gsa import read_gsa
+
+RUNNER = CliRunner()
+
+
+def _run_study(tmp_path: Path, text: str) -> tuple[dict, object]:
+    study = tmp_path / "study.yaml"
+    study.write_text(text)
+    output = tmp_path / "gsa.h5"
+    result = RUNNER.invoke(app, ["gsa", str(study), "-o", str(output)])
+    assert result.exit_code == 0, result.output
+    return read_gsa(output), result
+
+
+def test_sudret_product_exact_with_three_points(tmp_path):
+    data, _ = _run_study(tmp_path, """
+kind: gsa
+problem: sudret_product
+inputs: {x1: "uniform(0, 1)", x2: "uniform(0, 1)", x3: "uniform(0, 1)"}
+method: {name: mdrm, points: 3}
+""")
+    entry = data["indices"]["y"]
+    # f is a product of quadratics; 3-point Gauss-Legendre integrates h_i^2 (degree 4) exactly,
+    # so only rounding remains: 1e-6 is the brief's tolerance with a wide margin.
+    np.testing.assert_allclose(entry["first_order"], [25 / 91] * 3, atol=1e-6)
+    np.testing.assert_allclose(entry["total_order"], [36 / 91] * 3, atol=1e-6)
+    assert entry["mean"] == pytest.approx(1.0, abs=1e-6)
+    assert entry["variance"] == pytest.approx(0.728, abs=1e-6)
+    assert data["runs"] == 1 + 3 * 2  # middle node at the mean is reused
+    assert data["warnings"] == []
+
+
+def test_lognormal_product_moments_exact(tmp_path):
+    data, _ = _run_study(tmp_path, """
+kind: gsa
+problem: {name: lognormal_product, exponents: [1.0, 2.0]}
+inputs: {x1: "lognormal(0, 0.3)", x2: "lognormal(0, 0.2)"}
+method: {name: mdrm, points: 7}
+""")
+    exact = tf.lognormal_product_indices([0, 0], [0.3, 0.2], [1, 2])
+    entry = data["indices"]["y"]
+    # Gauss-Hermite in log space integrates exp(p s z) with error ~4e-9 at L = 7 (REFERENCES
+    # table: mu = 1.133148, V = 0.364696); 1e-6 absolute as the brief asks.
+    assert entry["mean"] == pytest.approx(exact["mean"], abs=1e-6)
+    assert entry["variance"] == pytest.approx(exact["variance"], abs=1e-6)
+    assert entry["mean"] == pytest.approx(1.133148, abs=1e-6)  # REFERENCES table value
+    assert entry["variance"] == pytest.approx(0.364696, abs=1e-6)
+    np.testing.assert_allclose(entry["first_order"], exact["first_order"], atol=1e-6)
+    np.testing.assert_allclose(entry["total_order"], exact["total_order"], atol=1e-6)
+
+
+def test_sobol_g_within_0p01_with_nine_points(tmp_path):
+    a = [78, 12, 0.5, 2, 97, 33]
+    inputs = ", ".join(f'x{i + 1}: "uniform(0, 1)"' for i in range(6))
+    data, _ = _run_study(tmp_path, f"""
+kind: gsa
+problem: {{name: sobol_g, a: {a}}}
+inputs: {{{inputs}}}
+method: {{name: mdrm, points: 9}}
+""")
+    exact = tf.sobol_g_indices(a)
+    entry = data["indices"]["y"]
+    # The kink |4x-2| sits at the cut point, so Gauss-Legendre converges slowly: REFERENCES
+    # reports an error of about 0.003 at L = 9; the brief's tolerance is 0.01.
+    np.testing.assert_allclose(entry["first_order"], exact["first_order"], atol=0.01)
+    np.testing.assert_allclose(entry["total_order"], exact["total_order"], atol=0.01)
+    # REFERENCES "checked numerically", L = 9: S3 = 0.7649, S4 = 0.1889, ST3 = 0.7988 (4 digits).
+    assert entry["first_order"][2] == pytest.approx(0.7649, abs=1e-4)
+    assert entry["first_order"][3] == pytest.approx(0.1889, abs=1e-4)
+    assert entry["total_order"][2] == pytest.approx(0.7988, abs=1e-4)
+    assert entry["ranking"][:2] == ["x3", "x4"]
+
+
+def test_ishigami_triggers_cut_point_warning(tmp_path):
+    pi = math.pi
+    inputs = ", ".join(f'x{i + 1}: "uniform({-pi}, {pi})"' for i in range(3))
+    data, result = _run_study(tmp_path, f"""
+kind: gsa
+problem: ishigami
+inputs: {{{inputs}}}
+method: {{name: mdrm, points: 9}}
+""")
+    # Ishigami is 0 at its mean (REFERENCES "M-DRM needs h(c) != 0"): warned in file and stderr.
+    assert any("near zero" in text for text in data["warnings"])
+    assert "warning" in result.stderr and "not trustworthy" in result.stderr
+    with __import__("h5py").File(tmp_path / "gsa.h5") as h5:
+        assert h5.attrs["status"] == "warnings"
+        assert h5["indices/y/cut_values"].shape == (3, 9)  # cut functions stored per output
