@@ -159,3 +159,11 @@ def test_decreasing_lateral_is_accepted():
     q = np.linspace(0.02, -0.02, 101)
     rail = Profile(q, -q**2, kind="rail")
     assert rail.lateral[0] < rail.lateral[-1]
+
+
+def test_mirror_option_reverses_the_lateral_axis():
+    rail = read_profile(PROFILES / "en15302_rail_profile_A.dat", kind="rail")
+    flipped = read_profile(PROFILES / "en15302_rail_profile_A.dat", kind="rail", mirror=True)
+    x = np.linspace(-0.02, 0.02, 41)
+    assert np.allclose(flipped.height_at(-x), rail.height_at(x), atol=1e-9)
+    assert np.allclose(rail.mirrored().height_at(-x), rail.height_at(x), atol=1e-9)
