@@ -23,8 +23,9 @@ the wheel profile function is the radius ``g(s1w)`` [m] and the rail profile fun
 ``scipy.interpolate.CubicSpline(...).c`` coefficients, evaluated here in numba.
 
 Robustness: damped Newton (step limits and backtracking), a coarse scan of the vertical gap over
-the wheel profile to re-seed when Newton fails or jumps, and a second search seeded in the flange
-region so that two-point (tread + flange) contact is found.
+the wheel profile to re-seed when Newton fails or jumps, and a cheap probe of the gap every
+sample that seeds a further search wherever another part of the wheel (e.g. the flange) comes
+close to the rail, so that two-point (tread + flange) contact is found.
 """
 
 from __future__ import annotations
@@ -49,6 +50,7 @@ __all__ = [
     "newton_contact_nb",
     "scan_seeds_nb",
     "wheel_contacts_nb",
+    "search_history_nb",
     "contact_frame_nb",
     "search_wheelset_history",
     "rigid_contact_pose",
@@ -164,8 +166,11 @@ class ContactSearchSettings:
         Two solutions closer than this on the wheel profile are the same contact [m].
     scan_step : float
         Spacing of the coarse re-seeding scan over the wheel profile [m].
-    flange_slope : float
-        Slope ``tan(delta)`` at which the flange seed is placed on both profiles [-].
+    probe_step : float
+        Spacing of the per-sample probe for newly arising contacts [m].
+    probe_gap : float
+        Vertical gap below which a probe minimum seeds Newton (about three times the normal
+        gap on a 70 deg flange) [m].
     min_lateral_curvature : float
         Floor of the lateral Hertz curvature sum B for nearly conformal contact [1/m].
     """
@@ -175,7 +180,8 @@ class ContactSearchSettings:
     jump_distance: float = 3.0e-3
     distinct_distance: float = 1.0e-3
     scan_step: float = 0.5e-3
-    flange_slope: float = 1.2
+    probe_step: float = 0.5e-3
+    probe_gap: float = 1.0e-3
     min_lateral_curvature: float = 0.05
 
 
@@ -210,15 +216,15 @@ def spline_eval_nb(knots, coefficients, x):
     elif x >= knots[n - 1]:
         i = n - 2
     else:
-        lo = 0
-        hi = n - 1
-        while hi - lo > 1:
-            mid = (lo + hi) // 2
-            if knots[mid] <= x:
-                lo = mid
-            else:
-                hi = mid
-        i = lo
+        # Guess from a uniform spacing (exact for resampled profiles), then walk to the
+        # interval: O(1) for uniform knots, still correct for any increasing knots.
+        i = int((x - knots[0]) / (knots[n - 1] - knots[0]) * (n - 1))
+        if i > n - 2:
+            i = n - 2
+        while i < n - 2 and knots[i + 1] <= x:
+            i += 1
+        while i > 0 and knots[i] > x:
+            i -= 1
     dx = x - knots[i]
     c0 = coefficients[0, i]
     c1 = coefficients[1, i]
@@ -538,9 +544,10 @@ def _station_gap_nb(centre, rot, wheel_offset, rail_y, rail_z, inclination, whee
     pz = centre[2] + rot[2, 0] * g * sb + rot[2, 1] * (wheel_offset + w) - rot[2, 2] * g * cb
     # Rail coordinate below the point: rail_y + ca u - sa f(u) = y, by fixed point.
     u = (py - rail_y) / ca
-    for _ in range(3):
-        f, _, _ = spline_eval_nb(rail_knots, rail_coef, u)
-        u = (py - rail_y + sa * f) / ca
+    if sa != 0.0:
+        for _ in range(3):
+            f, _, _ = spline_eval_nb(rail_knots, rail_coef, u)
+            u = (py - rail_y + sa * f) / ca
     f, _, _ = spline_eval_nb(rail_knots, rail_coef, u)
     if u < rail_knots[0] or u > rail_knots[rail_knots.size - 1]:
         return 1.0e9, px, u
@@ -682,43 +689,44 @@ rail_knots, rail_coef
 
 @njit(cache=True)
 def wheel_contacts_nb(centre, rot, wheel_offset, rail_y, rail_z, inclination,
-                      wheel_knots, wheel_coef, rail_knots, rail_coef, tracked, tracked_valid,
-                      flange_seed, warm_start, tolerance, max_iterations, jump_distance,
-                      distinct_distance, scan_step, min_lateral_curvature, out):
+                      wheel_knots, wheel_coef, rail_knots, rail_coef, tracked, n_tracked,
+                      warm_start, tolerance, max_iterations, jump_distance, distinct_distance,
+                      scan_step, probe_step, probe_gap, min_lateral_curvature, out):
     """All contacts of one wheel at one instant (the per-sample step of thesis Fig. 6).
 
-    Two candidate solutions of thesis Eq. 22 are tracked over time, whether in contact or not:
-    the tread-side one (row 0) and the flange-region one (row 1, ``s1w`` inboard of the flange
-    seed's midpoint). Newton starts from their previous values (Fig. 6); the flange candidate
-    starts from the fixed flange seed until it has converged once. When the tread candidate
-    fails or jumps, a coarse scan re-seeds. Distinct converged solutions with penetration are
-    reported, deepest first (if none penetrates, the closest one is reported as not in
-    contact), then re-ordered so that the tread-side contact comes first.
+    1. Newton from each solution of the previous sample (Fig. 6), in or out of contact.
+    2. A cheap probe of the vertical gap every ``probe_step`` over the wheel profile: each
+       local minimum closer than ``probe_gap`` to the rail and not near a known solution seeds
+       Newton (so that a new contact, e.g. on the flange, is found when it arises).
+    3. When the deepest previous solution fails to converge or jumps, or nothing is known yet,
+       a finer scan (``scan_step``) re-seeds Newton.
+
+    Distinct converged solutions are reported, deepest first (if none penetrates, the closest
+    one is reported as not in contact), re-ordered so that the tread-side contact (largest
+    ``s1w``) comes first; the solutions are kept in ``tracked`` for the next sample.
 
     Parameters
     ----------
     centre, rot, wheel_offset, rail_y, rail_z, inclination, wheel_knots, wheel_coef, \
 rail_knots, rail_coef
         As in :func:`residual_jacobian_nb`.
-    tracked : ndarray, shape (2, 4)
-        Tracked candidates (in/out) [m, m, m, rad].
-    tracked_valid : ndarray of bool, shape (2,)
-        Whether each tracked candidate holds a converged solution (in/out).
-    flange_seed : ndarray, shape (4,)
-        Seed in the flange region ``[0, s2r, s1w, 0]`` [m, m, m, rad].
+    tracked : ndarray, shape (3, 4)
+        Solutions of the previous sample, deepest first (in/out) [m, m, m, rad].
+    n_tracked : int
+        Valid rows of ``tracked`` [-].
     warm_start : bool
-        False: ignore the tracked candidates (cold start from the scan and the flange seed
-        every sample, the benchmark baseline).
-    tolerance, max_iterations, jump_distance, distinct_distance, scan_step, \
-min_lateral_curvature
+        False: ignore ``tracked`` (cold start from the scan and the probe every sample, the
+        benchmark baseline).
+    tolerance, max_iterations, jump_distance, distinct_distance, scan_step, probe_step, \
+probe_gap, min_lateral_curvature
         See :class:`ContactSearchSettings`.
     out : ndarray, shape (MAX_CONTACTS, 18)
         Output records (see :func:`contact_frame_nb`); unused rows have ``valid = 0``.
 
     Returns
     -------
-    n_found : int
-        Records written [-].
+    n_tracked : int
+        Rows of ``tracked`` now valid [-].
     n_newton : int
         Newton solves performed [-].
     """
@@ -727,55 +735,61 @@ min_lateral_curvature
     n_cand = 0
     n_newton = 0
     s = np.empty(4)
-    split = 0.5 * flange_seed[2]  # s1w below this: flange region
     beta0 = math.atan2(-rot[2, 0], rot[2, 2])
     need_scan = True
-    # Tread-side candidate from its previous value.
-    if warm_start and tracked_valid[0]:
-        for i in range(4):
-            s[i] = tracked[0, i]
-        ok, delta, _ = newton_contact_nb(s, centre, rot, wheel_offset, rail_y, rail_z,
-                                         inclination, wheel_knots, wheel_coef, rail_knots,
-                                         rail_coef, tolerance, max_iterations)
-        n_newton += 1
-        if ok and abs(s[2] - tracked[0, 2]) <= jump_distance:
-            need_scan = False
-        if ok:
-            n_cand = _add_candidate(cand, cand_pen, n_cand, s, -delta, distinct_distance)
-    # Flange-region candidate from its previous value; else, only when the flange region is
-    # close to the rail (a cheap vertical-gap check over +-6 mm around the seed), from the
-    # deepest station there. Far from flange contact there may be no solution in that region.
-    run_flange = warm_start and tracked_valid[1]
-    if run_flange:
-        for i in range(4):
-            s[i] = tracked[1, i]
-    else:
-        best_gap = 1.0e9
-        for j in range(13):
-            w = flange_seed[2] + (j - 6) * 1.0e-3
-            gap, x, u = _station_gap_nb(centre, rot, wheel_offset, rail_y, rail_z, inclination,
-                                        wheel_knots, wheel_coef, rail_knots, rail_coef, w,
-                                        beta0)
-            if gap < best_gap:
-                best_gap = gap
-                s[0] = x
-                s[1] = u
-                s[2] = w
-                s[3] = beta0
-        run_flange = best_gap < 1.0e-3
-    tracked_valid[1] = False
-    if run_flange:
-        ok, delta, _ = newton_contact_nb(s, centre, rot, wheel_offset, rail_y, rail_z,
-                                         inclination, wheel_knots, wheel_coef, rail_knots,
-                                         rail_coef, tolerance, max_iterations)
-        n_newton += 1
-        if ok and s[2] < split:
-            tracked_valid[1] = True
+    if warm_start:
+        for k in range(n_tracked):
             for i in range(4):
-                tracked[1, i] = s[i]
-        if ok:
-            n_cand = _add_candidate(cand, cand_pen, n_cand, s, -delta, distinct_distance)
-    if need_scan:
+                s[i] = tracked[k, i]
+            ok, delta, _ = newton_contact_nb(s, centre, rot, wheel_offset, rail_y, rail_z,
+                                             inclination, wheel_knots, wheel_coef, rail_knots,
+                                             rail_coef, tolerance, max_iterations)
+            n_newton += 1
+            if k == 0 and ok and abs(s[2] - tracked[k, 2]) <= jump_distance:
+                need_scan = False
+            if ok:
+                n_cand = _add_candidate(cand, cand_pen, n_cand, s, -delta, distinct_distance)
+    # Probe for contacts arising away from the known ones.
+    nw = wheel_knots.size
+    w0 = wheel_knots[0]
+    nst = int((wheel_knots[nw - 1] - w0) / probe_step) + 1
+    g_prev2 = 1.0e9
+    g_prev = 1.0e9
+    x_prev = 0.0
+    u_prev = 0.0
+    for j in range(nst + 1):
+        if j < nst:
+            g_now, x_now, u_now = _station_gap_nb(centre, rot, wheel_offset, rail_y,
+                                                  rail_z, inclination, wheel_knots,
+                                                  wheel_coef, rail_knots, rail_coef,
+                                                  w0 + j * probe_step, beta0)
+        else:
+            g_now, x_now, u_now = 1.0e9, 0.0, 0.0
+        # Station j-1 is a local minimum below the probe gap: seed Newton there.
+        if j >= 1 and g_prev < probe_gap and g_prev <= g_prev2 and g_prev <= g_now:
+            w_prev = w0 + (j - 1) * probe_step
+            near = False
+            for c in range(n_cand):
+                if abs(cand[c, 2] - w_prev) < 1.5 * probe_step:
+                    near = True
+            if not near and n_newton < 8:
+                s[0] = x_prev
+                s[1] = u_prev
+                s[2] = w_prev
+                s[3] = beta0
+                ok, delta, _ = newton_contact_nb(s, centre, rot, wheel_offset, rail_y,
+                                                 rail_z, inclination, wheel_knots,
+                                                 wheel_coef, rail_knots, rail_coef,
+                                                 tolerance, max_iterations)
+                n_newton += 1
+                if ok:
+                    n_cand = _add_candidate(cand, cand_pen, n_cand, s, -delta,
+                                            distinct_distance)
+        g_prev2 = g_prev
+        g_prev = g_now
+        x_prev = x_now
+        u_prev = u_now
+    if need_scan or n_cand == 0:
         seeds = np.empty((3, 4))
         n_seeds = scan_seeds_nb(centre, rot, wheel_offset, rail_y, rail_z, inclination,
                                 wheel_knots, wheel_coef, rail_knots, rail_coef, scan_step,
@@ -789,39 +803,22 @@ min_lateral_curvature
             n_newton += 1
             if ok:
                 n_cand = _add_candidate(cand, cand_pen, n_cand, s, -delta, distinct_distance)
-    # Tread candidate for the next sample: the deepest converged solution outside the flange
-    # region (or the deepest of all).
-    best = -1
-    for j in range(n_cand):
-        if cand[j, 2] >= split and (best < 0 or cand_pen[j] > cand_pen[best]):
-            best = j
-    if best < 0:
-        for j in range(n_cand):
-            if best < 0 or cand_pen[j] > cand_pen[best]:
-                best = j
-    tracked_valid[0] = best >= 0
-    if best >= 0:
+    # Order the candidates by penetration (deepest first): tracked for the next sample.
+    order = np.argsort(-cand_pen[:n_cand])
+    n_keep = min(n_cand, tracked.shape[0])
+    for k in range(n_keep):
         for i in range(4):
-            tracked[0, i] = cand[best, i]
-    # Output: contacts with penetration first (deepest two), else the closest non-contact.
+            tracked[k, i] = cand[order[k], i]
+    # Output: contacts with penetration (deepest two), else the closest non-contact.
     for k in range(out.shape[0]):
         out[k, 17] = 0.0
-    chosen = np.zeros(8, dtype=np.bool_)
     n_out = 0
-    for _ in range(out.shape[0]):
-        best = -1
-        for j in range(n_cand):
-            if chosen[j]:
-                continue
-            if best < 0 or cand_pen[j] > cand_pen[best]:
-                best = j
-        if best < 0:
-            break
-        if n_out > 0 and cand_pen[best] <= 0.0:
+    for k in range(min(n_cand, out.shape[0])):
+        j = order[k]
+        if n_out > 0 and cand_pen[j] <= 0.0:
             break  # a second solution only when it is a real contact
-        chosen[best] = True
         for i in range(4):
-            s[i] = cand[best, i]
+            s[i] = cand[j, i]
         contact_frame_nb(s, centre, rot, wheel_offset, rail_y, rail_z, inclination,
                          wheel_knots, wheel_coef, rail_knots, rail_coef,
                          min_lateral_curvature, out[n_out])
@@ -832,7 +829,7 @@ min_lateral_curvature
             tmp = out[0, i]
             out[0, i] = out[1, i]
             out[1, i] = tmp
-    return n_out, n_newton
+    return n_keep, n_newton
 
 
 @njit(cache=True)
@@ -850,8 +847,9 @@ def _add_candidate(cand, cand_pen, n_cand, s, penetration, distinct_distance):
 
 @njit(cache=True)
 def search_history_nb(poses, rail_offsets, wheel_offset, inclination, wheel_knots, wheel_coef,
-                      rail_knots, rail_coef, flange_seed, warm_start, tolerance, max_iterations,
-                      jump_distance, distinct_distance, scan_step, min_lateral_curvature, out):
+                      rail_knots, rail_coef, warm_start, tolerance, max_iterations,
+                      jump_distance, distinct_distance, scan_step, probe_step, probe_gap,
+                      min_lateral_curvature, out):
     """Contact search over a time history of one wheelset, both wheels (thesis Fig. 6 loop).
 
     Parameters
@@ -861,8 +859,8 @@ def search_history_nb(poses, rail_offsets, wheel_offset, inclination, wheel_knot
         rad].
     rail_offsets : ndarray, shape (n, 2, 2)
         Rail profile origin ``(lateral, vertical)`` of each side in its side frame [m].
-    wheel_offset, inclination, wheel_knots, wheel_coef, rail_knots, rail_coef, flange_seed, \
-warm_start, tolerance, max_iterations, jump_distance, distinct_distance, scan_step, \
+    wheel_offset, inclination, wheel_knots, wheel_coef, rail_knots, rail_coef, warm_start, \
+tolerance, max_iterations, jump_distance, distinct_distance, scan_step, probe_step, probe_gap, \
 min_lateral_curvature
         See :func:`wheel_contacts_nb`.
     out : ndarray, shape (n, 2, MAX_CONTACTS, 18)
@@ -874,8 +872,8 @@ min_lateral_curvature
         Total Newton solves [-].
     """
     n = poses.shape[0]
-    tracked = np.zeros((2, 2, 4))
-    tracked_valid = np.zeros((2, 2), dtype=np.bool_)
+    tracked = np.zeros((2, 3, 4))
+    n_tracked = np.zeros(2, dtype=np.int64)
     centre = np.empty(3)
     total = 0
     for t in range(n):
@@ -885,11 +883,11 @@ min_lateral_curvature
             centre[1] = sign * poses[t, 1]
             centre[2] = poses[t, 2]
             rot = rotation_matrix_nb(sign * poses[t, 3], sign * poses[t, 4], poses[t, 5])
-            _, n_newton = wheel_contacts_nb(
+            n_tracked[side], n_newton = wheel_contacts_nb(
                 centre, rot, wheel_offset, rail_offsets[t, side, 0], rail_offsets[t, side, 1],
                 inclination, wheel_knots, wheel_coef, rail_knots, rail_coef, tracked[side],
-                tracked_valid[side], flange_seed, warm_start, tolerance, max_iterations,
-                jump_distance, distinct_distance, scan_step, min_lateral_curvature,
+                n_tracked[side], warm_start, tolerance, max_iterations, jump_distance,
+                distinct_distance, scan_step, probe_step, probe_gap, min_lateral_curvature,
                 out[t, side])
             total += n_newton
     return total
@@ -897,37 +895,6 @@ min_lateral_curvature
 # ---------------------------------------------------------------------------------------------
 # Python-level helpers
 # ---------------------------------------------------------------------------------------------
-
-
-def flange_seed(wheel: ProfileSpline, rail: ProfileSpline, slope: float = 1.2) -> np.ndarray:
-    """Seed in the flange region: the points of both profiles where the slope is ``slope``.
-
-    On the wheel (side frame) the flange flank has ``dg/ds1w = -slope`` inboard of the tape
-    circle; on the rail the gauge corner has ``df/ds2r = +slope`` inboard of the crown.
-
-    Parameters
-    ----------
-    wheel, rail : ProfileSpline
-        Profiles in the side frame [m].
-    slope : float
-        ``tan`` of the contact angle at which to seed [-].
-
-    Returns
-    -------
-    ndarray, shape (4,)
-        ``[0, s2r, s1w, 0]`` [m, m, m, rad].
-    """
-    w = np.linspace(wheel.knots[0], 0.0, 4000)
-    gp = wheel(w, 1)
-    # Outermost flank point with that slope (the flange root side of the flank).
-    idx = np.nonzero(gp <= -slope)[0]
-    s1w = w[idx[-1]] if idx.size else 0.5 * wheel.knots[0]
-    crown = float(rail.knots[np.argmax(rail(rail.knots))])
-    u = np.linspace(rail.knots[0], crown, 4000)
-    fp = rail(u, 1)
-    idx = np.nonzero(fp >= slope)[0]
-    s2r = u[idx[-1]] if idx.size else 0.5 * (rail.knots[0] + crown)
-    return np.array([0.0, s2r, s1w, 0.0])
 
 
 def side_pose(pose: np.ndarray, side: int) -> tuple[np.ndarray, np.ndarray]:
@@ -948,7 +915,8 @@ def side_pose(pose: np.ndarray, side: int) -> tuple[np.ndarray, np.ndarray]:
 
 def _settings_tuple(settings: ContactSearchSettings):
     return (settings.tolerance, int(settings.max_iterations), settings.jump_distance,
-            settings.distinct_distance, settings.scan_step, settings.min_lateral_curvature)
+            settings.distinct_distance, settings.scan_step, settings.probe_step,
+            settings.probe_gap, settings.min_lateral_curvature)
 
 
 def search_wheelset_history(
@@ -990,11 +958,10 @@ def search_wheelset_history(
     poses = np.ascontiguousarray(poses, dtype=float)
     n = poses.shape[0]
     out = np.zeros((n, 2, MAX_CONTACTS, RECORD))
-    seed = flange_seed(wheel, rail, settings.flange_slope)
     total = search_history_nb(
         poses, np.ascontiguousarray(rail_offsets, dtype=float), track.wheel_offset,
         track.rail_inclination, wheel.knots, wheel.coefficients, rail.knots, rail.coefficients,
-        seed, warm_start, *_settings_tuple(settings), out)
+        warm_start, *_settings_tuple(settings), out)
     return out, int(total)
 
 
@@ -1022,12 +989,10 @@ def single_contacts(pose, wheel, rail, track, side=0, settings=None):
     settings = settings or ContactSearchSettings()
     centre, rot = side_pose(np.asarray(pose, dtype=float), side)
     out = np.zeros((MAX_CONTACTS, RECORD))
-    tol, itmax, jump, distinct, step, kmin = _settings_tuple(settings)
     wheel_contacts_nb(centre, rot, track.wheel_offset, track.rail_lateral, track.rail_vertical,
                       track.rail_inclination, wheel.knots, wheel.coefficients, rail.knots,
-                      rail.coefficients, np.zeros((2, 4)), np.zeros(2, dtype=np.bool_),
-                      flange_seed(wheel, rail, settings.flange_slope), False, tol, itmax, jump,
-                      distinct, step, kmin, out)
+                      rail.coefficients, np.zeros((3, 4)), 0, False,
+                      *_settings_tuple(settings), out)
     return out
 
 
@@ -1138,7 +1103,12 @@ def contact_setup(wheel_profile, rail_profile, gauge: float = 1.435,
     wheel = ProfileSpline.from_points(w_lat, wheel_radius + w_h, name=wheel_profile.name)
     rail = ProfileSpline.from_points(r_lat, r_h, name=rail_profile.name)
     wheel_offset = 0.5 * back_to_back + wheel_profile.flange_back_offset
-    provisional = TrackGeometry(wheel_offset, 0.0, -wheel_radius, 0.0, wheel_radius)
-    gap = -max_penetration(np.zeros(6), wheel, rail, provisional, 0, settings)
-    track = TrackGeometry(wheel_offset, 0.0, -wheel_radius + gap, 0.0, wheel_radius)
-    return wheel, rail, track
+    rail_vertical = -wheel_radius
+    for _ in range(6):
+        # The penetration changes by cos(contact angle) per unit of rail height: iterate.
+        track = TrackGeometry(wheel_offset, 0.0, rail_vertical, 0.0, wheel_radius)
+        gap = -max_penetration(np.zeros(6), wheel, rail, track, 0, settings)
+        if abs(gap) < 1.0e-14:
+            break
+        rail_vertical += gap
+    return wheel, rail, TrackGeometry(wheel_offset, 0.0, rail_vertical, 0.0, wheel_radius)
