@@ -133,11 +133,17 @@ class ProblemReference(StrictModel):
     evaluator returns NaN metrics, as a diverging simulation would.
     """
 
-    name: Literal["zdt1", "zdt2", "zdt3", "bnh", "tnk"] = Field(
-        description="Problem name: zdt1, zdt2, zdt3 (unconstrained), bnh, tnk (constrained) [1]"
+    name: Literal["zdt1", "zdt2", "zdt3", "bnh", "tnk", "dtlz2"] = Field(
+        description="Problem name: zdt1, zdt2, zdt3 (unconstrained), bnh, tnk (constrained), "
+        "dtlz2 (n_obj objectives, for NSGA-III) [1]"
     )
     n_var: int | None = Field(
-        None, ge=2, le=100, description="Number of variables of a ZDT problem (default 30) [1]"
+        None, ge=2, le=100,
+        description="Number of variables of a ZDT (default 30) or DTLZ2 (default n_obj + 9) "
+        "problem [1]",
+    )
+    n_obj: int | None = Field(
+        None, ge=2, le=10, description="Number of objectives of DTLZ2 (default 3) [1]"
     )
     diverge_box: dict[str, tuple[float, float]] | None = Field(
         None,

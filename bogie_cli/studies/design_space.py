@@ -35,8 +35,8 @@ class DesignSpace:
         if study.variables is not None:
             space = cls(tuple(study.variables))
             if study.problem is not None:
-                expected = [v[0] for v in problem_definition(study.problem.name,
-                                                             study.problem.n_var).variables]
+                expected = [v[0] for v in problem_definition(
+                    study.problem.name, study.problem.n_var, study.problem.n_obj).variables]
                 given = [p for v in space.variables for p in v.parameter_paths]
                 if sorted(given) != sorted(expected):
                     raise InputError(
@@ -47,7 +47,8 @@ class DesignSpace:
             return space
         if study.problem is None:
             raise InputError("the study has no 'variables'.", field="variables")
-        definition = problem_definition(study.problem.name, study.problem.n_var)
+        definition = problem_definition(study.problem.name, study.problem.n_var,
+                                        study.problem.n_obj)
         return cls(tuple(
             DesignVariable(path=name, lower=lower, upper=upper, units="1")
             for name, lower, upper in definition.variables

@@ -180,10 +180,12 @@ class Formulation:
         references: list[float | None]
         if study.problem is not None:
             problem = study.problem
-            definition = problem_definition(problem.name, problem.n_var)
+            definition = problem_definition(problem.name, problem.n_var, problem.n_obj)
             options: dict[str, Any] = {}
             if problem.n_var is not None:
                 options["n_var"] = problem.n_var
+            if problem.n_obj is not None:
+                options["n_obj"] = problem.n_obj
             if problem.diverge_box:
                 options["diverge_box"] = {k: tuple(v) for k, v in problem.diverge_box.items()}
             if problem.nan_box:
@@ -443,6 +445,17 @@ def _das_dennis_partitions(n_obj: int, population: int) -> int:
     return partitions
 
 
+def _compare_by_cv_then_random(pop: Any, P: Any, random_state: Any = None, **kwargs: Any) -> Any:
+    """NSGA-III's tournament comparison, as a module-level function so the algorithm pickles.
+
+    pymoo wraps ``comp_by_cv_then_random`` in a decorator closure that ``pickle`` cannot find by
+    name; this calls it with the algorithm's own generator (same draws, same results).
+    """
+    from pymoo.algorithms.moo.nsga3 import comp_by_cv_then_random
+
+    return comp_by_cv_then_random(pop, P, random_state=random_state, **kwargs)
+
+
 def _make_algorithm(study: OptimizeStudy, formulation: Formulation, problem: Any) -> Any:
     from pymoo.operators.crossover.sbx import SBX
     from pymoo.operators.mutation.pm import PM
@@ -459,7 +472,10 @@ def _make_algorithm(study: OptimizeStudy, formulation: Formulation, problem: Any
             formulation.n_obj, settings.population)
         ref_dirs = get_reference_directions("das-dennis", formulation.n_obj,
                                             n_partitions=partitions)
+        from pymoo.operators.selection.tournament import TournamentSelection
+
         algorithm = NSGA3(ref_dirs=ref_dirs, pop_size=max(settings.population, len(ref_dirs)),
+                          selection=TournamentSelection(func_comp=_compare_by_cv_then_random),
                           sampling=FloatRandomSampling(), crossover=crossover,
                           mutation=mutation, eliminate_duplicates=True)
     else:

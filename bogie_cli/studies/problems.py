@@ -12,6 +12,9 @@ as implemented in pymoo and DEAP (REFERENCES "Multiobjective benchmark fronts").
   c1 = (x1 - 5)^2 + x2^2 <= 25, c2 = (x1 - 8)^2 + (x2 + 3)^2 >= 7.7.
 - TNK: f1 = x1, f2 = x2, x in [0, pi]^2; c1 = x1^2 + x2^2 - 1 - 0.1 cos(16 atan(x1/x2)) >= 0,
   c2 = (x1 - 0.5)^2 + (x2 - 0.5)^2 <= 0.5.
+- DTLZ2 (Deb, Thiele, Laumanns & Zitzler 2002), M objectives, g = sum over the last k variables
+  of (x - 0.5)^2, f_1 = (1 + g) prod cos(x_i pi/2), ..., f_M = (1 + g) sin(x_1 pi/2); the front is
+  the unit sphere sum f_i^2 = 1 in the positive orthant.
 
 Every evaluator here takes ``(overrides, seed, **options)`` and returns a metric mapping, like
 ``bogie_cli.simulation.evaluate_scenario_metrics`` does for a scenario.
@@ -54,7 +57,8 @@ class ProblemDefinition:
     reference_point: tuple[float, ...] = ()
 
 
-def problem_definition(name: str, n_var: int | None = None) -> ProblemDefinition:
+def problem_definition(name: str, n_var: int | None = None, n_obj: int | None = None
+                       ) -> ProblemDefinition:
     """Definition of the built-in problem ``name`` (``zdt1``, ``zdt2``, ``zdt3``, ``bnh``, ``tnk``).
 
     Parameters
@@ -62,8 +66,20 @@ def problem_definition(name: str, n_var: int | None = None) -> ProblemDefinition
     name : str
         Problem name [1].
     n_var : int, optional
-        Number of variables of a ZDT problem (default 30) [1].
+        Number of variables of a ZDT (default 30) or DTLZ2 (default n_obj + 9) problem [1].
+    n_obj : int, optional
+        Number of objectives of DTLZ2 (default 3) [1].
     """
+    if name == "dtlz2":
+        m = 3 if n_obj is None else int(n_obj)
+        n = m + 9 if n_var is None else int(n_var)
+        if n < m:
+            raise InputError(f"DTLZ2 needs n_var >= n_obj ({m}), got {n}.", field="problem.n_var")
+        variables = [(f"x{i + 1}", 0.0, 1.0) for i in range(n)]
+        return ProblemDefinition(variables, [f"f{i + 1}" for i in range(m)], [], (1.1,) * m)
+    if n_obj is not None:
+        raise InputError(f"'n_obj' applies to dtlz2 only, not to '{name}'.",
+                         field="problem.n_obj")
     if name in ("zdt1", "zdt2", "zdt3"):
         n = 30 if n_var is None else int(n_var)
         variables = [(f"x{i + 1}", 0.0, 1.0) for i in range(n)]
@@ -87,12 +103,13 @@ def problem_definition(name: str, n_var: int | None = None) -> ProblemDefinition
             (1.2, 1.2),
         )
     raise InputError(
-        f"unknown problem '{name}'; expected one of zdt1, zdt2, zdt3, bnh, tnk.", field="problem"
+        f"unknown problem '{name}'; expected one of zdt1, zdt2, zdt3, bnh, tnk, dtlz2.",
+        field="problem",
     )
 
 
-def problem_metrics(name: str, x: np.ndarray) -> dict[str, float]:
-    """Metrics (objectives ``f1``, ``f2`` and constraint functions ``c1``, ``c2``) of one design.
+def problem_metrics(name: str, x: np.ndarray, n_obj: int | None = None) -> dict[str, float]:
+    """Metrics (objectives ``f1``, ``f2``... and constraint functions ``c1``, ``c2``) of a design.
 
     Parameters
     ----------
@@ -100,8 +117,22 @@ def problem_metrics(name: str, x: np.ndarray) -> dict[str, float]:
         Problem name [1].
     x : ndarray, shape (n_var,)
         Design variables in problem order [1].
+    n_obj : int, optional
+        Number of objectives of DTLZ2 (default 3) [1].
     """
     x = np.asarray(x, dtype=float)
+    if name == "dtlz2":
+        m = 3 if n_obj is None else int(n_obj)
+        g = float(np.sum((x[m - 1:] - 0.5) ** 2))
+        angles = x[: m - 1] * (math.pi / 2.0)
+        values = {}
+        for i in range(m):
+            # f_{i+1} = (1 + g) cos(a_1) ... cos(a_{m-1-i}) [sin(a_{m-i}) for i > 0]
+            f = (1.0 + g) * float(np.prod(np.cos(angles[: m - 1 - i])))
+            if i > 0:
+                f *= math.sin(angles[m - 1 - i])
+            values[f"f{i + 1}"] = f
+        return values
     if name in ("zdt1", "zdt2", "zdt3"):
         f1 = float(x[0])
         g = 1.0 + 9.0 * float(np.sum(x[1:])) / (len(x) - 1)
@@ -144,6 +175,7 @@ def evaluate_problem(
     *,
     name: str,
     n_var: int | None = None,
+    n_obj: int | None = None,
     diverge_box: Mapping[str, Any] | None = None,
     nan_box: Mapping[str, Any] | None = None,
     delay: float = 0.0,
@@ -159,7 +191,9 @@ def evaluate_problem(
     name : str
         Problem name [1].
     n_var : int, optional
-        Number of variables of a ZDT problem [1].
+        Number of variables of a ZDT or DTLZ2 problem [1].
+    n_obj : int, optional
+        Number of objectives of DTLZ2 [1].
     diverge_box, nan_box : Mapping, optional
         ``{variable: (lower, upper)}``: inside the box the evaluator raises
         :class:`SimulationDiverged`, or returns NaN metrics (fault injection for tests) [1].
@@ -171,7 +205,7 @@ def evaluate_problem(
     SimulationDiverged
         Inside ``diverge_box``.
     """
-    definition = problem_definition(name, n_var)
+    definition = problem_definition(name, n_var, n_obj)
     names = [v[0] for v in definition.variables]
     missing = [n for n in names if n not in overrides]
     if missing:
@@ -181,7 +215,7 @@ def evaluate_problem(
         time.sleep(delay)
     if _inside(overrides, diverge_box):
         raise SimulationDiverged("design inside the problem's diverge_box (fault injection)", 0.0)
-    metrics = problem_metrics(name, np.array([float(overrides[n]) for n in names]))
+    metrics = problem_metrics(name, np.array([float(overrides[n]) for n in names]), n_obj)
     if _inside(overrides, nan_box):
         metrics = {key: float("nan") for key in metrics}
     return metrics

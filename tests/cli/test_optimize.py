@@ -244,3 +244,22 @@ def test_summary_and_plots(tmp_path):
     json.dumps(summary)  # JSON-friendly for `bogie inspect --json`
     figures = plot_optimize_study(output, tmp_path / "figures")
     assert len(figures) == 3 and all(f.stat().st_size > 1000 for f in figures)
+
+
+def test_nsga3_resume_is_bitwise(tmp_path):
+    """The NSGA-III algorithm pickles too (custom tournament comparison) and resumes exactly."""
+    text = ("kind: optimize\nproblem: {name: dtlz2, n_obj: 3, n_var: 6}\n"
+            "algorithm: {name: nsga3, population: 15, generations: 4, seed: 3}\n")
+    study = _study(tmp_path, text)
+    reference = tmp_path / "reference.h5"
+    run_optimize_study(study, reference)
+
+    def stop(generation, state):
+        if generation == 2:
+            raise _Stop
+
+    output = tmp_path / "nsga3.h5"
+    with pytest.raises(_Stop):
+        run_optimize_study(study, output, on_generation=stop)
+    run_optimize_study(study, output, resume=True)
+    assert np.array_equal(_read(output)["pareto_objectives"], _read(reference)["pareto_objectives"])

@@ -128,3 +128,37 @@ def test_bnh_constrained_front_feasible(tmp_path):
     reference = np.array([140.0, 55.0])
     exact = HV(ref_point=reference)(get_problem("bnh").pareto_front())
     assert HV(ref_point=reference)(run["objectives"]) >= 0.97 * exact
+
+
+def test_dtlz2_matches_pymoo():
+    """DTLZ2 (Deb et al. 2002) equals pymoo's implementation at random points (3, 5 objectives)."""
+    from pymoo.problems import get_problem
+
+    rng = np.random.default_rng(5)
+    for n_obj in (3, 5):
+        x = rng.random((20, n_obj + 9))
+        reference = get_problem("dtlz2", n_var=n_obj + 9, n_obj=n_obj).evaluate(x)
+        ours = np.array([[problem_metrics("dtlz2", row, n_obj)[f"f{i + 1}"]
+                          for i in range(n_obj)] for row in x])
+        np.testing.assert_allclose(ours, reference, rtol=1e-12, atol=1e-15)
+
+
+@pytest.mark.parametrize("n_obj, population, generations", [(3, 36, 60), (4, 35, 80)])
+def test_nsga3_dtlz2_front_on_unit_sphere(tmp_path, n_obj, population, generations):
+    """NSGA-III on DTLZ2: the analytic front is the unit sphere sum f_i^2 = 1 (Deb et al. 2002)."""
+    study = tmp_path / "dtlz2.yaml"
+    study.write_text(
+        f"kind: optimize\nproblem: {{name: dtlz2, n_obj: {n_obj}}}\n"
+        f"algorithm: {{name: nsga3, population: {population}, generations: {generations}}}\n")
+    output = tmp_path / "dtlz2.h5"
+    result = CliRunner().invoke(app, ["optimize", str(study), "-o", str(output), "--quiet"])
+    assert result.exit_code == 0, result.output
+    with h5py.File(output, "r") as h5:
+        front = h5["pareto/objectives"][()]
+    radius = np.linalg.norm(front, axis=1)
+    assert front.shape[1] == n_obj and len(front) >= population // 2
+    # Nothing can lie inside the sphere (g >= 0); after 2000-2800 evaluations the front is within
+    # a few per cent of it (seed 1: mean 1.021 for 3 objectives, 1.030 for 4), so mean < 1.05 and
+    # max < 1.15 separate convergence from a broken many-objective path.
+    assert np.all(radius >= 1.0 - 1e-12)
+    assert radius.mean() < 1.05 and radius.max() < 1.15
