@@ -1,0 +1,67 @@
+"""Bad input: one paragraph naming the file and the field, exit code 2, no traceback, no file."""
+
+from __future__ import annotations
+
+import pytest
+import yaml
+
+from tests.cli.conftest import SCENARIOS, run_subprocess
+
+
+def _scenario(tmp_path, **changes):
+    document = yaml.safe_load((SCENARIOS / "default.yaml").read_text())
+    document["vehicle"] = str(SCENARIOS / "vehicles" / "manchester_passenger.yaml")
+    document["track"] = str(SCENARIOS / "tracks" / "tangent_erri_low.yaml")
+    document["distance"] = 300.0
+    for key, value in changes.items():
+        document[key] = value
+    path = tmp_path / "scenario.yaml"
+    path.write_text(yaml.safe_dump(document))
+    return path
+
+
+CASES = {
+    "unknown key": ({"sped": 10.0}, "sped"),
+    "wrong type": ({"speed": "fast"}, "speed"),
+    "speed zero": ({"speed": 0.0}, "speed"),
+    "negative mass": ({"vehicle": {"model": "model_a", "carbody": {"mass": -1.0}}},
+                      "carbody.mass"),
+    "missing vehicle file": ({"vehicle": "no_such_vehicle.yaml"}, "vehicle"),
+}
+
+
+@pytest.mark.parametrize("case", sorted(CASES))
+def test_bad_scenario_values(case, tmp_path, bogie):
+    changes, field = CASES[case]
+    path = _scenario(tmp_path, **changes)
+    out = tmp_path / "run.h5"
+    code, _, err = bogie("simulate", path, "-o", out)
+    assert code == 2, err
+    assert str(path) in err or "no_such_vehicle" in err
+    assert field in err
+    assert not out.exists()
+
+
+def test_empty_irregularity_file_names_file(tmp_path, bogie):
+    measured = tmp_path / "empty.csv"
+    measured.write_text("")
+    track = {"gauge": 1.435, "sections": [{"type": "tangent", "length": 1000.0}],
+             "irregularities": {"type": "measured", "file": str(measured)}}
+    path = _scenario(tmp_path, track=track)
+    code, _, err = bogie("simulate", path, "-o", tmp_path / "run.h5")
+    assert code == 2, err
+    assert "empty.csv" in err
+
+
+def test_missing_scenario_file_as_a_user_sees_it(tmp_path):
+    result = run_subprocess("simulate", tmp_path / "nope.yaml", "-o", tmp_path / "x.h5")
+    assert result.returncode == 2
+    assert "nope.yaml" in result.stderr and "does not exist" in result.stderr
+    assert "Traceback" not in result.stderr
+
+
+def test_bad_override_path(tmp_path, bogie):
+    code, _, err = bogie("validate", SCENARIOS / "default.yaml", "--set",
+                         "vehicle.primary.lateral.dampingg=1.0")
+    assert code == 2
+    assert "dampingg" in err
