@@ -1,6 +1,6 @@
 """``bogie gsa`` (alias ``bogie sensitivity``): global sensitivity analysis commands.
 
-    bogie gsa STUDY.yaml -o gsa.h5 [-j N] [--scheduler local|dask|tcp://...]  # one machine
+    bogie gsa STUDY.yaml -o gsa.h5 [-j N] [--scheduler tcp://... | --scheduler-file F]
     bogie gsa all STUDY.yaml -o gsa.h5                                # the same, explicit
     bogie gsa plan STUDY.yaml -o plan.h5
     bogie gsa run plan.h5 --shard I/N -o part_I.h5
@@ -69,8 +69,12 @@ def all_command(
     study: Path = typer.Argument(..., help="GSA study YAML (kind: gsa)."),
     output: Path = typer.Option(Path("gsa.h5"), "-o", "--output", help="GSA result file."),
     jobs: int = typer.Option(1, "-j", "--jobs", min=1, help="Parallel worker processes."),
-    scheduler: str = typer.Option("local", "--scheduler",
-                                  help="local, dask, or a Dask scheduler address tcp://host:port."),
+    scheduler: str = typer.Option(None, "--scheduler",
+                                  help="Dask scheduler address tcp://host:port (default: local "
+                                  "processes with -j)."),
+    scheduler_file: Path = typer.Option(None, "--scheduler-file",
+                                        help="Dask scheduler file (dask scheduler "
+                                        "--scheduler-file)."),
     work_dir: Path = typer.Option(None, "--work-dir",
                                   help="Folder for plan/part/runs files (default <output>.work)."),
 ) -> None:
@@ -79,7 +83,8 @@ def all_command(
     from bogie_cli.studies.gsa_files import run_study
 
     names = load_gsa_study(study).input_paths
-    results = run_study(study, output, jobs=jobs, scheduler=scheduler, work_dir=work_dir)
+    results = run_study(study, output, jobs=jobs, scheduler=scheduler,
+                        scheduler_file=scheduler_file, work_dir=work_dir)
     _print_results(_with_names(results, names), results.get("_runs"))
     typer.echo(f"wrote {output}")
 
@@ -104,7 +109,8 @@ def run_command(
     output: Path = typer.Option(..., "-o", "--output", help="Part file (resumed if it exists)."),
     shard: str = typer.Option("0/1", "--shard", help="I/N: evaluate rows with index % N == I."),
     jobs: int = typer.Option(1, "-j", "--jobs", min=1, help="Parallel worker processes."),
-    scheduler: str = typer.Option("local", "--scheduler", help="local, dask or tcp://host:port."),
+    scheduler: str = typer.Option(None, "--scheduler", help="Dask scheduler tcp://host:port."),
+    scheduler_file: Path = typer.Option(None, "--scheduler-file", help="Dask scheduler file."),
     batch_size: int = typer.Option(None, "--batch-size", min=1,
                                    help="Rows between two atomic rewrites of the part file."),
     max_rows: int = typer.Option(None, "--max-rows", min=0,
@@ -115,7 +121,8 @@ def run_command(
     from bogie_cli.studies.gsa_files import parse_shard, run_shard
 
     info = run_shard(plan, output, parse_shard(shard), batch_size=batch_size, max_rows=max_rows,
-                     retry_failed=retry_failed, jobs=jobs, scheduler=scheduler)
+                     retry_failed=retry_failed, jobs=jobs, scheduler=scheduler,
+                     scheduler_file=scheduler_file)
     typer.echo(f"shard {shard}: {info['evaluated']} new rows, {info['done']}/{info['total']} "
                f"done, {info['failed']} failed")
     typer.echo(f"wrote {output}")

@@ -41,6 +41,7 @@ from typing import Annotated, Any, Literal
 from pydantic import Field, field_validator, model_validator
 
 from bogie_cli.config.base import StrictModel, quantity
+from bogie_cli.config.study import ParameterPath, ScenarioReference
 
 _CALL = re.compile(r"^\s*([A-Za-z_]+)\s*\((.*)\)\s*$")
 _POSITIONAL = {
@@ -220,6 +221,10 @@ Method = Annotated[MdrmMethod | SobolMethod | MorrisMethod, Field(discriminator=
 _PROBLEM_DIMENSION = {"ishigami": 3}
 
 
+def _safe_name(text: str) -> str:
+    return re.sub(r"[^A-Za-z0-9_\-]", "_", text) or "scenario"
+
+
 class GsaStudy(StrictModel):
     """A GSA study: what varies, what is measured, which method."""
 
@@ -228,11 +233,12 @@ class GsaStudy(StrictModel):
     description: str = ""
     problem: ProblemSpec | None = None
     scenario: str | None = Field(None, description="Base scenario YAML, relative to the study file")
-    scenarios: list[str] | None = Field(None, description="Several base scenarios")
+    scenarios: list[ScenarioReference | str] | None = Field(
+        None, description="Several base scenarios: paths, or {path, name, overrides} mappings")
     seed: int | None = Field(None, description="Seed passed to every run (common random numbers, "
                              "so irregularity realisations do not add noise to the indices)")
     inputs: list[GsaInput] = Field(min_length=1)
-    outputs: list[str] | None = Field(None, description="Metric names, e.g. comfort.nmv")
+    outputs: list[ParameterPath] | None = Field(None, description="Metric names, e.g. comfort.nmv")
     method: Method = Field(default_factory=MdrmMethod)
 
     @field_validator("problem", mode="before")
@@ -298,13 +304,25 @@ class GsaStudy(StrictModel):
         """Input paths in study order."""
         return [item.path for item in self.inputs]
 
-    def scenario_files(self, study_directory: str | Path) -> list[Path]:
-        """Base scenario files resolved against the folder of the study file.
+    def scenario_entries(self, study_directory: str | Path) -> list[tuple[str, Path, dict]]:
+        """Base scenarios as ``(name, resolved path, flat overrides)``.
 
         Parameters
         ----------
         study_directory : str or Path
-            Folder of the study file.
+            Folder of the study file; relative scenario paths are resolved against it.
         """
-        names = [self.scenario] if self.scenario is not None else list(self.scenarios or [])
-        return [(Path(study_directory) / name).resolve() for name in names]
+        items = [self.scenario] if self.scenario is not None else list(self.scenarios or [])
+        entries = []
+        for item in items:
+            if isinstance(item, str):
+                item = ScenarioReference(path=item, name=_safe_name(Path(item).stem))
+            path = Path(item.path)
+            if not path.is_absolute():
+                path = (Path(study_directory) / path).resolve()
+            entries.append((item.name, path, item.flat_overrides()))
+        return entries
+
+    def scenario_files(self, study_directory: str | Path) -> list[Path]:
+        """Base scenario files resolved against the folder of the study file."""
+        return [path for _, path, _ in self.scenario_entries(study_directory)]

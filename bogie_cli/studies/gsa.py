@@ -11,9 +11,7 @@ analyze) is in :mod:`bogie_cli.studies.gsa_files`.
 from __future__ import annotations
 
 import json
-import math
 from collections.abc import Callable, Mapping, Sequence
-from concurrent.futures import Executor, ProcessPoolExecutor
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -21,7 +19,7 @@ from typing import Any
 import numpy as np
 
 from bogie_cli.config.gsa import GsaStudy, MdrmMethod, MorrisMethod, SobolMethod
-from bogie_cli.errors import InputError, ResultFileError, SimulationDiverged
+from bogie_cli.errors import InputError, ResultFileError
 from bogie_cli.studies import mdrm, sobol
 from bogie_cli.studies import test_functions as tf
 
@@ -82,14 +80,14 @@ def study_from_text(text: str, file: str | None = None) -> GsaStudy:
     return validate_model(GsaStudy, yaml.safe_load(text), file=file)
 
 
-def output_labels(study: GsaStudy, scenario_files: Sequence[Path]) -> list[str]:
+def output_labels(study: GsaStudy, scenario_names: Sequence[str]) -> list[str]:
     """Names of the analysed quantities: the output names, or ``<scenario>/<output>``."""
-    if len(scenario_files) <= 1:
+    if len(scenario_names) <= 1:
         return study.output_names
-    stems = [Path(p).stem for p in scenario_files]
-    if len(set(stems)) != len(stems):
-        stems = [f"{i}_{stem}" for i, stem in enumerate(stems)]
-    return [f"{stem}/{name}" for stem in stems for name in study.output_names]
+    names = list(scenario_names)
+    if len(set(names)) != len(names):
+        names = [f"{i}_{name}" for i, name in enumerate(names)]
+    return [f"{name}/{metric}" for name in names for metric in study.output_names]
 
 
 # ----------------------------------------------------------------------------------------------
@@ -170,41 +168,13 @@ def problem_function(study: GsaStudy) -> Callable[[np.ndarray], np.ndarray]:
     return lambda x: tf.lognormal_product(x, exponents)
 
 
-def _evaluate_scenario_in_process(scenario_path: str, overrides: Mapping[str, Any],
-                                  seed: int | None) -> dict[str, float]:
-    """Evaluate one scenario run in this process.
+def _scenario_jobs(study: GsaStudy, scenario_entries: Sequence[tuple[str, Path, dict]],
+                   inputs: np.ndarray, seeds: Sequence[int]) -> list:
+    from bogie_cli.studies.runner import EvaluatorSpec, Job
 
-    TODO(replace): use ``bogie_cli.studies.runner`` once it lands; until then this calls the
-    lead's ``bogie_cli.simulation.evaluate_scenario_metrics`` directly.
-    """
-    try:
-        from bogie_cli.simulation import evaluate_scenario_metrics
-    except ImportError as error:
-        raise InputError(
-            "scenario studies need bogie_cli.simulation.evaluate_scenario_metrics, which is not "
-            f"available in this installation ({error}); use a 'problem:' study meanwhile.",
-            file=scenario_path,
-        ) from None
-    return dict(evaluate_scenario_metrics(scenario_path, overrides, seed=seed))
-
-
-def _evaluate_scenario_row(task: tuple) -> tuple[list[list[float]], str, str]:
-    """Worker: one design row on every scenario; returns values, status and reason."""
-    scenarios, outputs, overrides, seed = task
-    values = []
-    try:
-        for scenario in scenarios:
-            metrics = _evaluate_scenario_in_process(scenario, overrides, seed)
-            missing = [name for name in outputs if name not in metrics]
-            if missing:
-                raise InputError(f"the simulation returned no metric {', '.join(missing)}; "
-                                 f"available: {', '.join(sorted(metrics))}.", file=scenario,
-                                 field="outputs")
-            values.append([float(metrics[name]) for name in outputs])
-    except SimulationDiverged as error:
-        nan = [[math.nan] * len(outputs) for _ in scenarios]
-        return nan, "failed", str(error)
-    return values, "ok", ""
+    specs = [EvaluatorSpec.scenario(path, overrides) for _, path, overrides in scenario_entries]
+    return [Job(spec, row_overrides(study, vector), None if int(seed) < 0 else int(seed))
+            for vector, seed in zip(inputs, seeds, strict=True) for spec in specs]
 
 
 @dataclass
@@ -231,19 +201,22 @@ class RowResults:
 
 def evaluate_rows(
     study: GsaStudy,
-    scenario_files: Sequence[Path],
+    scenario_entries: Sequence[tuple[str, Path, dict]],
     rows: Sequence[int],
     inputs: np.ndarray,
     seeds: Sequence[int],
-    executor: Executor | None = None,
+    runner=None,
 ) -> RowResults:
     """Evaluate design rows: vectorised for a problem, one simulation per row and scenario else.
+
+    Scenario runs go through the study runner (:class:`bogie_cli.studies.runner.JobRunner`), so
+    a diverged or NaN design is a failed row with its reason, and bad input is fatal.
 
     Parameters
     ----------
     study : GsaStudy
         The study.
-    scenario_files : sequence of Path
+    scenario_entries : sequence of (name, path, overrides)
         Base scenarios (empty for a problem).
     rows : sequence of int
         Row indices being evaluated [1].
@@ -251,8 +224,8 @@ def evaluate_rows(
         Input vectors of those rows [SI].
     seeds : sequence of int
         Seed per row, negative for none [1].
-    executor : concurrent.futures.Executor, optional
-        Where scenario rows run (a process pool or a Dask client executor); serial if None.
+    runner : JobRunner, optional
+        Where scenario runs execute (in-process, processes or Dask); in-process if None.
     """
     rows = np.asarray(rows, dtype=np.int64)
     inputs = np.atleast_2d(np.asarray(inputs, dtype=float))
@@ -263,45 +236,35 @@ def evaluate_rows(
         status = ["ok" if np.isfinite(v) else "failed" for v in y]
         reasons = ["" if s == "ok" else "non-finite value" for s in status]
         return RowResults(rows, y.reshape(-1, 1, 1), status, reasons)
-    tasks = [
-        ([str(p) for p in scenario_files], outputs, row_overrides(study, vector),
-         None if int(seed) < 0 else int(seed))
-        for vector, seed in zip(inputs, seeds, strict=True)
-    ]
-    results = list(executor.map(_evaluate_scenario_row, tasks)) if executor is not None else [
-        _evaluate_scenario_row(task) for task in tasks]
-    values = np.array([r[0] for r in results], dtype=float).reshape(
-        len(tasks), len(scenario_files), len(outputs))
-    return RowResults(rows, values, [r[1] for r in results], [r[2] for r in results])
+    from bogie_cli.studies.runner import make_runner
 
-
-def make_executor(jobs: int = 1, scheduler: str = "local") -> Executor | None:
-    """Executor for scenario rows: None (serial), a local process pool, or a Dask cluster.
-
-    Parameters
-    ----------
-    jobs : int
-        Worker processes for ``local`` [1].
-    scheduler : str
-        ``local``, ``dask`` (a local Dask cluster with ``jobs`` workers) or a Dask scheduler
-        address such as ``tcp://10.0.0.1:8786``.
-    """
-    if scheduler == "local":
-        return ProcessPoolExecutor(max_workers=jobs) if jobs > 1 else None
+    jobs = _scenario_jobs(study, scenario_entries, inputs, seeds)
+    own = runner is None
+    runner = make_runner() if own else runner
     try:
-        from distributed import Client, LocalCluster
-    except ImportError:
-        raise InputError("the dask scheduler needs the 'distributed' package.",
-                         field="scheduler") from None
-    if scheduler == "dask":
-        client = Client(LocalCluster(n_workers=max(jobs, 1), threads_per_worker=1,
-                                     processes=True))
-    elif scheduler.startswith(("tcp://", "tls://", "inproc://")):
-        client = Client(scheduler)
-    else:
-        raise InputError(f"unknown scheduler '{scheduler}'; expected local, dask or a Dask "
-                         "scheduler address (tcp://host:port).", field="scheduler")
-    return client.get_executor()
+        results = runner.evaluate(jobs)
+    finally:
+        if own:
+            runner.close()
+    n_scen = len(scenario_entries)
+    values = np.full((len(rows), n_scen, len(outputs)), np.nan)
+    status = ["ok"] * len(rows)
+    reasons = [""] * len(rows)
+    for k, result in enumerate(results):
+        row, scen = divmod(k, n_scen)
+        name = scenario_entries[scen][0]
+        if not result.ok:
+            status[row] = "failed"
+            text = f"{name}: {result.reason}"
+            reasons[row] = f"{reasons[row]}; {text}" if reasons[row] else text
+            continue
+        missing = [metric for metric in outputs if metric not in result.metrics]
+        if missing:
+            raise InputError(f"the simulation returned no metric {', '.join(missing)}; "
+                             f"available: {', '.join(sorted(result.metrics))}.",
+                             file=str(scenario_entries[scen][1]), field="outputs")
+        values[row, scen] = [result.metrics[metric] for metric in outputs]
+    return RowResults(rows, values, status, reasons)
 
 
 # ----------------------------------------------------------------------------------------------

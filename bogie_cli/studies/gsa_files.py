@@ -42,7 +42,6 @@ from bogie_cli.studies.gsa import (
     build_design,
     evaluate_rows,
     load_gsa_study,
-    make_executor,
     output_labels,
     study_from_text,
 )
@@ -92,8 +91,8 @@ def write_plan(study_path: str | Path, output: str | Path) -> dict:
     study = load_gsa_study(study_path)
     text = study_path.read_text(encoding="utf-8")
     design = build_design(study)
-    scenarios = study.scenario_files(study_path.parent)
-    labels = output_labels(study, scenarios)
+    scenarios = study.scenario_entries(study_path.parent)
+    labels = output_labels(study, [name for name, _, _ in scenarios])
     digest = plan_hash(text, design.inputs)
     seed = -1 if study.seed is None else int(study.seed)
     with atomic_h5(output) as h5:
@@ -114,7 +113,9 @@ def _write_plan_content(h5, study, text, inputs, scenarios, labels, digest, seed
     _strings(h5, "inputs", study.input_paths)
     _strings(h5, "outputs", labels)
     _strings(h5, "output_metrics", study.output_names)
-    _strings(h5, "scenarios", [str(p) for p in scenarios])
+    _strings(h5, "scenarios", [str(path) for _, path, _ in scenarios])
+    _strings(h5, "scenario_names", [name for name, _, _ in scenarios])
+    _strings(h5, "scenario_overrides", [json.dumps(over) for _, _, over in scenarios])
     group = h5.create_group("design")
     write_dataset(group, "row", np.arange(inputs.shape[0], dtype=np.int64), "1", "run index")
     write_dataset(group, "inputs", inputs, "SI",
@@ -140,7 +141,10 @@ class Plan:
             self.inputs_names = _read_strings(h5["inputs"])
             self.labels = _read_strings(h5["outputs"])
             self.metrics = _read_strings(h5["output_metrics"])
-            self.scenarios = [Path(p) for p in _read_strings(h5["scenarios"])]
+            self.scenarios = [
+                (name, Path(path), json.loads(over)) for name, path, over in zip(
+                    _read_strings(h5["scenario_names"]), _read_strings(h5["scenarios"]),
+                    _read_strings(h5["scenario_overrides"]), strict=True)]
             self.inputs = h5["design/inputs"][()]
             self.seeds = h5["design/seed"][()]
         self.study = study_from_text(self.text, file=str(self.path))
@@ -216,7 +220,8 @@ def run_shard(
     max_rows: int | None = None,
     retry_failed: bool = False,
     jobs: int = 1,
-    scheduler: str = "local",
+    scheduler: str | None = None,
+    scheduler_file: str | Path | None = None,
 ) -> dict:
     """Evaluate one shard of a plan (``bogie gsa run``), resuming an existing part file.
 
@@ -237,8 +242,10 @@ def run_shard(
         Re-evaluate rows recorded as failed.
     jobs : int
         Parallel worker processes for scenario rows [1].
-    scheduler : str
-        ``local``, ``dask`` or a Dask scheduler address.
+    scheduler : str, optional
+        Dask scheduler address (``tcp://host:8786``); default local processes.
+    scheduler_file : str or Path, optional
+        Dask scheduler file written by ``dask scheduler --scheduler-file``.
 
     Returns
     -------
@@ -264,7 +271,11 @@ def run_shard(
         batch_size = len(todo) if plan.study.problem is not None else max(jobs, 1)
     batch_size = max(int(batch_size), 1)
     evaluated = 0
-    executor = make_executor(jobs, scheduler) if plan.study.problem is None else None
+    runner = None
+    if plan.study.problem is None:
+        from bogie_cli.studies.runner import make_runner
+
+        runner = make_runner(jobs, scheduler, scheduler_file)
     try:
         if existing is None or len(todo) == 0:
             # Always leave a file behind, so an empty shard still merges.
@@ -275,13 +286,13 @@ def run_shard(
         for start in range(0, len(todo), batch_size):
             batch = todo[start:start + batch_size]
             new = evaluate_rows(plan.study, plan.scenarios, batch, plan.inputs[batch],
-                                plan.seeds[batch], executor)
+                                plan.seeds[batch], runner)
             existing = _concat(existing, new, n_scen, n_out)
             _write_part(output, plan, index, count, existing)
             evaluated += len(batch)
     finally:
-        if executor is not None:
-            executor.shutdown()
+        if runner is not None:
+            runner.close()
     failed = sum(1 for s in existing.status if s != "ok")
     return {"evaluated": evaluated, "done": len(existing.rows), "total": len(wanted),
             "failed": failed}
@@ -490,7 +501,8 @@ def write_analysis(output: str | Path, runs: Plan, design, results: dict) -> Non
 
 
 def run_study(study_path: str | Path, output: str | Path, jobs: int = 1,
-              scheduler: str = "local", work_dir: str | Path | None = None) -> dict:
+              scheduler: str | None = None, scheduler_file: str | Path | None = None,
+              work_dir: str | Path | None = None) -> dict:
     """Plan, run, merge and analyze on one machine (``bogie gsa STUDY -o gsa.h5``).
 
     Intermediate files go to ``work_dir`` (default ``<output stem>.work`` beside the output), so
@@ -513,7 +525,8 @@ def run_study(study_path: str | Path, output: str | Path, jobs: int = 1,
         shutil.move(fresh, plan_path)
         if part_path.exists():
             part_path.unlink()
-    run_shard(plan_path, part_path, (0, 1), jobs=jobs, scheduler=scheduler)
+    run_shard(plan_path, part_path, (0, 1), jobs=jobs, scheduler=scheduler,
+              scheduler_file=scheduler_file)
     merge_parts([part_path], runs_path, plan_path)
     results = analyze_runs(runs_path, output)
     results["_runs"] = info["runs"]
