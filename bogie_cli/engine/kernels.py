@@ -321,11 +321,12 @@ def rhs(
         typ = eli[e, 0]
         d = 0.0
         dd = 0.0
-        for k in range(6):
+        for k in range(eidx[e, 6]):
             d += ecoef[e, k] * full[eidx[e, k]]
             dd += ecoef[e, k] * fullv[eidx[e, k]]
-        for k in range(10):
+        for k in range(eidx[e, 7]):
             d += etpc[e, k] * stv[etps[e, k], etpr[e, k]]
+        for k in range(eidx[e, 8]):
             dd += speed * etvc[e, k] * stv[etvs[e, k], etvr[e, k]]
         f = 0.0
         if typ == E_TRANSLATIONAL or typ == E_ROTATIONAL:
@@ -336,7 +337,7 @@ def rhs(
             k = 2 * ndof + eli[e, 4]
             f = elf[e, 6] * (d - x[k])
             dx[k] = f / elf[e, 7]
-        for k in range(6):
+        for k in range(eidx[e, 6]):
             force[eidx[e, k]] -= f * ecoef[e, k]
     ymax = 0.0
     for c in range(coi.shape[0]):
@@ -469,11 +470,13 @@ def rhs(
         gen[j] = 0.0
     for r in range(tmap.shape[0]):
         gen[int(tmap[r, 1])] += tmap[r, 3] * force[int(tmap[r, 0])]
+    # minv is packed (Topology.arrays): rows [0, ndof) the dense inverse mass matrix, then
+    # a CSR copy (row ndof + 1 pointers, ndof + 2 values, ndof + 3 column indices).
     for j in range(ndof):
         dx[j] = x[ndof + j]
         a = 0.0
-        for k in range(ndof):
-            a += minv[j, k] * gen[k]
+        for k in range(int(minv[ndof + 1, j]), int(minv[ndof + 1, j + 1])):
+            a += minv[ndof + 2, k] * gen[int(minv[ndof + 3, k])]
         dx[ndof + j] = a
     return ymax
 

@@ -305,7 +305,7 @@ class Topology:
             "bod": bod,
             "tmap": tmap,
             "pmap": np.asarray(self.pmap, dtype=float).reshape(-1, 3),
-            "minv": np.linalg.inv(mass),
+            "minv": _pack_inverse(np.linalg.inv(mass)),
             "eli": np.asarray(eli, dtype=np.int64).reshape(-1, 7),
             "elf": np.asarray(self.elf, dtype=float).reshape(-1, 10),
             "ftab": ftab,
@@ -315,6 +315,24 @@ class Topology:
             "acc": np.asarray(self.accelerometers, dtype=float).reshape(-1, 4),
             **lin,
         }
+
+
+def _pack_inverse(minv: np.ndarray) -> np.ndarray:
+    """Dense inverse mass matrix plus a CSR copy of its nonzeros, in one array.
+
+    Rows [0, n): the dense matrix; row n: nnz; row n+1: CSR row pointers; row n+2: values;
+    row n+3: column indices. Width max(n^2, n + 1), the same for every design of a topology.
+    """
+    n = minv.shape[0]
+    width = max(n * n, n + 1)
+    packed = np.zeros((n + 4, width))
+    packed[:n, :n] = minv
+    rows, cols = np.nonzero(np.abs(minv) > 1e-300)
+    packed[n, 0] = rows.size
+    packed[n + 1, : n + 1] = np.concatenate([[0], np.cumsum(np.bincount(rows, minlength=n))])
+    packed[n + 2, : rows.size] = minv[rows, cols]
+    packed[n + 3, : rows.size] = cols
+    return packed
 
 
 def _element_linear_maps(topo: Topology, eli: list) -> dict[str, np.ndarray]:
@@ -333,11 +351,14 @@ def _element_linear_maps(topo: Topology, eli: list) -> dict[str, np.ndarray]:
     ecoef = np.zeros((ne, 6))
     tp = np.zeros((3, ne, 10))
     tv = np.zeros((3, ne, 10))
+    ncoef = np.zeros(ne, dtype=np.int64)
+    npos = np.zeros(ne, dtype=np.int64)
+    nvel = np.zeros(ne, dtype=np.int64)
     for e, row in enumerate(eli):
         ax = row[3]
         kc = 0
-        kp = 0
-        kv = 0
+        terms_p: list = []
+        terms_v: list = []
         for end, (b, off, st) in enumerate(((row[1], 0, row[5]), (row[2], 3, row[6]))):
             if b < 0:
                 continue
@@ -365,15 +386,26 @@ def _element_linear_maps(topo: Topology, eli: list) -> dict[str, np.ndarray]:
                    4: [],
                    5: [(stp, TR_KAPPA, -1.0), (stb, TR_KAPPA, 1.0)]}[ax]
             for fi, cf in full_terms:
-                eidx[e, kc] = fi
-                ecoef[e, kc] = sg * cf
-                kc += 1
-            for stn, trow, cf in pos:
-                tp[:, e, kp] = (stn, trow, sg * cf)
-                kp += 1
-            for stn, trow, cf in vel:
-                tv[:, e, kv] = (stn, trow, sg * cf)
-                kv += 1
+                if cf != 0.0:
+                    eidx[e, kc] = fi
+                    ecoef[e, kc] = sg * cf
+                    kc += 1
+            terms_p.extend((stn, trow, sg * cf) for stn, trow, cf in pos)
+            terms_v.extend((stn, trow, sg * cf) for stn, trow, cf in vel)
+        # Merge terms on the same (station, row) (e.g. an end whose point is at its body's own
+        # station) and drop the zeros, so the kernel loops over the live terms only.
+        for terms, out, count in ((terms_p, tp, npos), (terms_v, tv, nvel)):
+            merged: dict = {}
+            for stn, trow, cf in terms:
+                merged[(stn, trow)] = merged.get((stn, trow), 0.0) + cf
+            live = [(k, c) for k, c in merged.items() if abs(c) > 1e-14]
+            for m, ((stn, trow), cf) in enumerate(live):
+                out[:, e, m] = (stn, trow, cf)
+            count[e] = len(live)
+        ncoef[e] = kc
+    eidx[:, 0] = np.where(ncoef > 0, eidx[:, 0], 0)
+    counts = np.column_stack([ncoef, npos, nvel]).astype(np.int64)
+    eidx = np.concatenate([eidx, counts], axis=1)  # columns 6-8: live counts
     return {"eidx": eidx, "ecoef": ecoef,
             "etps": tp[0].astype(np.int64), "etpr": tp[1].astype(np.int64), "etpc": tp[2],
             "etvs": tv[0].astype(np.int64), "etvr": tv[1].astype(np.int64), "etvc": tv[2]}
