@@ -150,7 +150,7 @@ def main() -> None:
     run_simulation(model, SPEED, 0.01)
     print(f"first call (compile or cache load): {time.perf_counter() - t:.2f} s")
     results = {}
-    for h in (5e-4, 1e-3, 2.5e-3):
+    for h in (5e-4, 1e-3, 2.5e-3, 5e-3):
         solver = SolverConfig(time_step=h, output_rate=200.0)
         t = time.perf_counter()
         out = run_simulation(model, SPEED, duration, solver, start_distance=0.0)
@@ -160,6 +160,15 @@ def main() -> None:
         print(f"RK4 h = {h:.1e} s: {wall:.3f} s wall, real-time factor {duration / wall:7.1f}; "
               f"car body lateral/vertical RMS {acc[:, :, 1].std():.4f}/"
               f"{acc[:, :, 2].std():.4f} m/s^2")
+    ref = results[5e-4][1]
+    for h, (_, out) in results.items():
+        n = min(len(out.time), len(ref.time))
+        dy = out.lateral_force[:n] - ref.lateral_force[:n]
+        da = out.carbody_acceleration[:n] - ref.carbody_acceleration[:n]
+        ey = np.sqrt(np.mean(dy**2)) / np.sqrt(np.mean(ref.lateral_force[:n] ** 2))
+        ea = np.sqrt(np.mean(da**2)) / ref.carbody_acceleration.std()
+        print(f"h = {h:.1e} s vs 5e-4 s: relative RMS difference of wheel lateral forces "
+              f"{ey:.1e}, of car body accelerations {ea:.1e}")
     # Numpy baseline: same equations, scipy RK45, on the first 2 s, scaled to the full run.
     rhs_np = numpy_rhs_factory(model)
     x = np.random.default_rng(3).normal(size=model.nstate) * 1e-3

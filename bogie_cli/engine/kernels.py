@@ -37,6 +37,7 @@ from bogie_cli.units import GRAVITY
 from bogie_cli.vehicle.codes import (  # noqa: F401  (re-exported for callers)
     C_B,
     C_BRAIL,
+    C_CCONE,
     C_CH,
     C_CLEAR,
     C_DELTA0,
@@ -50,6 +51,7 @@ from bogie_cli.vehicle.codes import (  # noqa: F401  (re-exported for callers)
     C_PX,
     C_QS,
     C_R0,
+    C_SCONE,
     C_SHARE,
     CM_ELASTIC,
     CM_RIGID,
@@ -82,6 +84,7 @@ from bogie_cli.vehicle.codes import (  # noqa: F401  (re-exported for callers)
     TR_AL,
     TR_CANT,
     TR_CL,
+    TR_COSCANT,
     TR_DCANT,
     TR_DDCANT,
     TR_DERIV_SHIFT,
@@ -90,6 +93,7 @@ from bogie_cli.vehicle.codes import (  # noqa: F401  (re-exported for callers)
     TR_HEADING,
     TR_KAPPA,
     TR_LATERAL,
+    TR_SINCANT,
     TR_VL,
 )
 
@@ -307,11 +311,12 @@ def rhs(
     for b in range(nb):
         k = bst[b]
         kap = stv[k, TR_KAPPA]
-        cant = stv[k, TR_CANT]
+        cc = stv[k, TR_COSCANT]
+        sc = stv[k, TR_SINCANT]
         m = bod[b, 0]
         o = 6 * b
-        force[o + 1] += m * (-v2 * kap * math.cos(cant) - GRAVITY * math.sin(cant))
-        force[o + 2] += m * (v2 * kap * math.sin(cant) - GRAVITY * (math.cos(cant) - 1.0))
+        force[o + 1] += m * (-v2 * kap * cc - GRAVITY * sc)
+        force[o + 2] += m * (v2 * kap * sc - GRAVITY * (cc - 1.0))
         force[o + 3] -= bod[b, 1] * v2 * stv[k, TR_DDCANT]
         force[o + 5] -= bod[b, 3] * v2 * stv[k, TR_DKAPPA]
     nint = x.shape[0] - 2 * ndof
@@ -361,9 +366,18 @@ def rhs(
         phrel = mc[3] - cl / (2.0 * p[C_BRAIL])
         grav = (flags & FLAG_GRAVITY) != 0
         spin_on = (flags & FLAG_SPIN) != 0
-        cone = math.atan(lam)
-        dl = cone + (phrel if grav else 0.0)
-        dr = cone - (phrel if grav else 0.0)
+        # Contact angles atan(lambda) +- relative roll; sin/cos by the angle-sum rule with a
+        # 4th-order expansion in the (small) roll, exact to ~phi^5/120.
+        ph = phrel if grav else 0.0
+        ph2 = ph * ph
+        sph = ph * (1.0 - ph2 / 6.0)
+        cph = 1.0 - 0.5 * ph2 * (1.0 - ph2 / 12.0)
+        s0 = p[C_SCONE]
+        c0 = p[C_CCONE]
+        sin_l = s0 * cph + c0 * sph
+        cos_l = c0 * cph - s0 * sph
+        sin_r = s0 * cph - c0 * sph
+        cos_r = c0 * cph + s0 * sph
         rl = r0 + lam * yl
         rr = r0 - lam * yr
         # Creepages (linearised, thesis Eq. 15 for a conical wheelset on the moving track frame).
@@ -377,8 +391,8 @@ def rhs(
         spl = 0.0
         spr = 0.0
         if spin_on:
-            spl = (vps + speed * kap) / speed - math.sin(dl) / r0
-            spr = (vps + speed * kap) / speed + math.sin(dr) / r0
+            spl = (vps + speed * kap) / speed - sin_l / r0
+            spr = (vps + speed * kap) / speed + sin_r / r0
         # Flange contact: stiff lateral spring beyond the clearance (+ gauge widening).
         ffl = 0.0
         ffr = 0.0
@@ -399,8 +413,8 @@ def rhs(
             mx = force[6 * b + 3] * share
             ql0 = p[C_QS] - 0.5 * fz - 0.5 * mx / bb
             qr0 = p[C_QS] - 0.5 * fz + 0.5 * mx / bb
-            nl = ql0 / math.cos(dl)
-            nr = qr0 / math.cos(dr)
+            nl = ql0 / cos_l
+            nr = qr0 / cos_r
             npass = 2
         fxl = fyl = mzl = fxr = fyr = mzr = 0.0
         yyl = yyr = 0.0
@@ -429,15 +443,15 @@ def rhs(
             yyl = fyl + ffl
             yyr = fyr + ffr
             if grav:
-                yyl -= nl * math.sin(dl)
-                yyr += nr * math.sin(dr)
+                yyl -= nl * sin_l
+                yyr += nr * sin_r
             if mode != CM_ELASTIC:
                 # Roll balance of the wheelset with the lateral forces at rail level.
                 mlat = r0 * (yyl + yyr) * 0.5 / bb
-                nl = (ql0 - mlat) / math.cos(dl)
-                nr = (qr0 + mlat) / math.cos(dr)
-        ql = nl * math.cos(dl)
-        qr = nr * math.cos(dr)
+                nl = (ql0 - mlat) / cos_l
+                nr = (qr0 + mlat) / cos_r
+        ql = nl * cos_l
+        qr = nr * cos_r
         _apply(force, b, 0, px, bb, -rl, fxl)
         _apply(force, b, 1, px, bb, -rl, yyl)
         _apply(force, b, 2, px, bb, -rl, ql - p[C_QS])

@@ -11,6 +11,7 @@ from bogie_cli.vehicle.codes import (
     TR_AL,
     TR_CANT,
     TR_CL,
+    TR_COSCANT,
     TR_DCANT,
     TR_DDCANT,
     TR_DERIV_SHIFT,
@@ -19,6 +20,7 @@ from bogie_cli.vehicle.codes import (
     TR_HEADING,
     TR_KAPPA,
     TR_LATERAL,
+    TR_SINCANT,
     TR_VL,
 )
 from bogie_cli.vehicle.topology import Topology
@@ -30,7 +32,8 @@ def track_arrays(start: float, step: float, curvature, cant_angle, lateral_align
 
     Rows: curvature [1/m], cant angle [rad], lateral alignment, vertical level, cross level,
     gauge deviation [m], heading of the design centre line [rad], its integral [m], d kappa/ds
-    [1/m^2], d cant/ds [rad/m], d2 cant/ds2 [rad/m^2], then d/ds of the four irregularities [1].
+    [1/m^2], d cant/ds [rad/m], d2 cant/ds2 [rad/m^2], d/ds of the four irregularities [1],
+    cos and sin of the cant angle [1].
     Derivatives are finite differences of the table (``numpy.gradient``).
     """
     kap = np.asarray(curvature, dtype=float)
@@ -53,6 +56,8 @@ def track_arrays(start: float, step: float, curvature, cant_angle, lateral_align
     trk[TR_DDCANT] = np.gradient(trk[TR_DCANT], step)
     for row in (TR_AL, TR_VL, TR_CL, TR_GD):
         trk[row + TR_DERIV_SHIFT] = np.gradient(trk[row], step)
+    trk[TR_COSCANT] = np.cos(trk[TR_CANT])
+    trk[TR_SINCANT] = np.sin(trk[TR_CANT])
     return trk
 
 

@@ -4,7 +4,8 @@
 TR_KAPPA, TR_CANT, TR_AL, TR_VL, TR_CL, TR_GD = 0, 1, 2, 3, 4, 5
 TR_HEADING, TR_LATERAL, TR_DKAPPA, TR_DCANT, TR_DDCANT = 6, 7, 8, 9, 10
 TR_DERIV_SHIFT = 9  # row of d/ds of irregularity row r (2..5) is r + 9 (11..14)
-N_TRACK_ROWS = 15
+TR_COSCANT, TR_SINCANT = 15, 16  # cos and sin of the cant angle (no trigonometry per step)
+N_TRACK_ROWS = 17
 
 # Force element types.
 E_TRANSLATIONAL = 1  # linear spring k and damper c in parallel along axis 0-2
@@ -20,7 +21,8 @@ FLAG_GRAVITY, FLAG_SPIN = 1, 2
 # Contact parameter columns.
 C_R0, C_LAM, C_B, C_F11, C_F22, C_F23, C_F33, C_MU = 0, 1, 2, 3, 4, 5, 6, 7
 C_CLEAR, C_KFL, C_QS, C_CH, C_DELTA0, C_PX, C_BRAIL, C_SHARE = 8, 9, 10, 11, 12, 13, 14, 15
-N_CONTACT_PARAMS = 16
+C_SCONE, C_CCONE = 16, 17  # sin and cos of the cone angle atan(lambda)
+N_CONTACT_PARAMS = 18
 
 # Contact output columns, per contact and side.
 O_Y, O_Q, O_FX, O_FY, O_MZ, O_XIX, O_XIY, O_SPIN, O_N, O_YREL = range(10)

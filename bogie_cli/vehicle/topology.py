@@ -14,6 +14,7 @@ import numpy as np
 from bogie_cli.vehicle.codes import (
     C_B,
     C_BRAIL,
+    C_CCONE,
     C_CH,
     C_CLEAR,
     C_DELTA0,
@@ -27,6 +28,7 @@ from bogie_cli.vehicle.codes import (
     C_PX,
     C_QS,
     C_R0,
+    C_SCONE,
     C_SHARE,
     E_ROTATIONAL,
     E_SERIAL,
@@ -251,6 +253,8 @@ class Topology:
         row[C_PX] = longitudinal_offset
         row[C_BRAIL] = params.rail_half_distance
         row[C_SHARE] = share
+        row[C_SCONE] = params.conicity * cos_cone
+        row[C_CCONE] = cos_cone
         self.cof.append(row)
         self.contact_names.append(name)
 
