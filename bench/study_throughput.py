@@ -104,9 +104,10 @@ def main() -> None:
     with JobRunner("processes", workers=2) as runner:
         t2, r2 = _timed(runner, jobs)
     rate2 = len(jobs) / t2
-    except_failed = sum(not r.ok for r in r2)
+    failed2 = [r.reason for r in r2 if not r.ok]
     print(f"[{label}] 2 processes: {len(jobs)} evaluations in {t2:.2f} s, "
-          f"{rate2:.2f} evaluations/s ({except_failed} failed)")
+          f"{rate2:.2f} evaluations/s ({len(failed2)} failed"
+          f"{': ' + failed2[0] if failed2 else ''})")
     print(f"[{label}] speed-up 2 processes / 1 worker: {rate2 / rate1:.2f} (target >= 1.7)")
     per_1000 = 1000 / rate2
     print(f"[{label}] projected time for 1000 evaluations on 2 processes: {per_1000:.1f} s "
@@ -125,12 +126,16 @@ def main() -> None:
                 t3, r3 = _timed(runner, jobs)
         rate3 = len(jobs) / t3
         overhead = rate2 / rate3 - 1.0
+        failed3 = [r.reason for r in r3 if not r.ok]
         print(f"[{label}] Dask LocalCluster (2 workers): {len(jobs)} evaluations in {t3:.2f} s, "
-              f"{rate3:.2f} evaluations/s")
+              f"{rate3:.2f} evaluations/s ({len(failed3)} failed"
+              f"{': ' + failed3[0] if failed3 else ''})")
         print(f"[{label}] Dask overhead over local processes: {100 * overhead:.1f} % "
               f"(target < 15 %)")
-        same = all(a.metrics == b.metrics for a, b in zip(r2, r3, strict=True))
-        print(f"[{label}] results identical processes vs Dask: {same}")
+        differ = [i for i, (a, b) in enumerate(zip(r2, r3, strict=True))
+                  if a.metrics != b.metrics]
+        print(f"[{label}] results identical processes vs Dask: {not differ}"
+              f"{f' ({len(differ)} differ, e.g. job {differ[0]})' if differ else ''}")
 
 
 if __name__ == "__main__":

@@ -361,3 +361,14 @@ def load_study_document(
     if overrides:
         document = apply_overrides(document, overrides, file=str(path))
     return document
+
+
+def load_optimize_study(path: str | Path, overrides: Mapping[str, Any] | None = None) -> Any:
+    """Load and validate an optimisation study (``studies.optimize.load_optimize_study``).
+
+    Kept here for callers that look for the loader beside the schema; the implementation lives in
+    ``studies.optimize`` because it also checks the problem formulation.
+    """
+    from bogie_cli.studies.optimize import load_optimize_study as _load_optimize_study
+
+    return _load_optimize_study(path, overrides)

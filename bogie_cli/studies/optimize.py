@@ -121,10 +121,13 @@ def _load(path: str | Path, overrides: Mapping[str, Any] | None) -> tuple[Optimi
                     field=f"scenarios.{index}.path",
                 )
     try:
-        DesignSpace.from_study(study)
+        space = DesignSpace.from_study(study)
         Formulation.build(study, path)
     except InputError as error:
         raise InputError(error.message, file=str(path), field=error.field) from None
+    if study.variables is None:
+        # A built-in problem's own variables, made explicit for callers (validate, inspect).
+        study = study.model_copy(update={"variables": list(space.variables)})
     return study, dump_yaml(document)
 
 

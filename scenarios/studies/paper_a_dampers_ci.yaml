@@ -1,10 +1,11 @@
 # CI-sized variant of paper_a_dampers.yaml: population 8, 3 generations, short runs
-# (tangent 300 m; curve 500 m, which reaches 150 m into the transition into the curve).
+# (tangent 400 m: after the 100 m settle distance 5.4 s at 200 km/h, one EN 12299 5-s block
+# for N_MV; curve 500 m, which reaches 150 m into the transition into the curve).
 # bogie optimize scenarios/studies/paper_a_dampers_ci.yaml -o paper_a_ci.h5
 kind: optimize
 description: Paper A (CI size) - lateral primary and secondary dampers
 scenarios:
-  - {path: ../default.yaml, name: tangent, overrides: {distance: 300.0}}
+  - {path: ../default.yaml, name: tangent, overrides: {distance: 400.0}}
   - {path: ../curve_r1200.yaml, name: curve, overrides: {distance: 500.0}}
 variables:
   - {name: primary_lateral_damping, path: vehicle.primary.lateral.damping,
