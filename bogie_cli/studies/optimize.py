@@ -959,7 +959,7 @@ def summarize_optimize_study(path: str | Path) -> dict[str, Any]:
         if s != "ok":
             reasons[r] = reasons.get(r, 0) + 1
     variables, objectives = data["variables"], data["objectives"]
-    return {
+    summary: dict[str, Any] = {
         "filetype": OPTIMIZE_FILETYPE,
         "status": data["status"],
         "created_utc": data["created_utc"],
@@ -989,9 +989,15 @@ def summarize_optimize_study(path: str | Path) -> dict[str, Any]:
         ],
         "front_size": int(len(pareto["designs"])),
         "hypervolume": float(hv[-1]) if len(hv) else float("nan"),
-        "pareto_designs": np.asarray(pareto["designs"]).tolist(),
         "pareto_objectives": np.asarray(pareto["objectives"]).tolist(),
     }
+    designs = np.asarray(pareto["designs"])
+    if designs.ndim == 2 and designs.shape[1] <= 10:
+        summary["pareto_designs"] = designs.tolist()
+    else:
+        # Kept out of the one-screen summary; the file holds them at pareto/designs.
+        summary["pareto_designs"] = f"{designs.shape[1]} variables: see pareto/designs"
+    return summary
 
 
 def plot_optimize_study(path: str | Path, out_dir: str | Path) -> list[Path]:
@@ -1051,7 +1057,7 @@ def plot_optimize_study(path: str | Path, out_dir: str | Path) -> list[Path]:
     # Parallel coordinates of the Pareto set, each variable scaled to its bounds.
     variables = data["variables"]
     designs = np.asarray(pareto["designs"])
-    fig, ax = plt.subplots(figsize=(max(6, 0.6 * len(variables["names"]) + 2), 4.5))
+    fig, ax = plt.subplots(figsize=(min(14, max(6, 0.6 * len(variables["names"]) + 2)), 4.5))
     if len(designs):
         lower, upper = np.asarray(variables["lower"]), np.asarray(variables["upper"])
         log = np.asarray(variables["log_scale"], dtype=bool)

@@ -226,10 +226,15 @@ def test_dask_local_cluster_gives_identical_front(tmp_path, reference_run):
         scheduler_file = tmp_path / "scheduler.json"
         scheduler_file.write_text(json.dumps({"address": cluster.scheduler_address}))
         result = _invoke(study, "-o", output, "--scheduler-file", scheduler_file, "--quiet")
+        by_address = tmp_path / "dask_address.h5"
+        second = _invoke(study, "-o", by_address, "--scheduler", cluster.scheduler_address,
+                         "--quiet")
     assert result.exit_code == 0, result.output
-    run = _read(output)
-    assert np.array_equal(run["pareto_designs"], reference_run["pareto_designs"])
-    assert np.array_equal(run["pareto_objectives"], reference_run["pareto_objectives"])
+    assert second.exit_code == 0, second.output
+    for path in (output, by_address):
+        run = _read(path)
+        assert np.array_equal(run["pareto_designs"], reference_run["pareto_designs"])
+        assert np.array_equal(run["pareto_objectives"], reference_run["pareto_objectives"])
 
 
 def test_summary_and_plots(tmp_path):

@@ -10,7 +10,14 @@ import numpy as np
 import pytest
 
 from bogie_cli.errors import InputError
-from bogie_cli.studies.runner import EvaluatorSpec, Job, JobRunner, make_runner, run_job
+from bogie_cli.studies.runner import (
+    EvaluatorSpec,
+    Job,
+    JobRunner,
+    ProgressLine,
+    make_runner,
+    run_job,
+)
 
 
 def _zdt1_jobs(count: int, seed: int = 0) -> tuple[list[Job], np.ndarray]:
@@ -100,3 +107,17 @@ def test_make_runner_choices():
         make_runner(scheduler="tcp://x:1", scheduler_file="f")
     with pytest.raises(InputError, match="scheduler file"):
         make_runner(scheduler_file="/nonexistent/scheduler.json").executor  # noqa: B018
+
+
+def test_progress_line_off_when_not_a_tty(capsys):
+    quiet = ProgressLine()  # pytest captures stderr: not a terminal
+    quiet.update("generation 1/2", force=True)
+    quiet.close()
+    assert capsys.readouterr().err == ""
+    shown = ProgressLine(enabled=True)
+    shown.update("generation 1/2  designs 10", force=True)
+    shown.update("generation 2/2", force=True)
+    shown.close()
+    err = capsys.readouterr().err
+    # One line redrawn in place: carriage returns, a single newline at the end.
+    assert err.count("\r") == 2 and err.count("\n") == 1 and "generation 2/2" in err
