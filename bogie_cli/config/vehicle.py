@@ -146,10 +146,12 @@ class ContactConfig(StrictModel):
     gravitational_stiffness: bool = Field(
         True, description="Include the lateral components of the normal forces")
     spin_creep: bool = Field(True, description="Include spin creepage")
-    normal_contact: Literal["rigid", "elastic"] = Field(
+    normal_contact: Literal["rigid", "elastic", "table"] = Field(
         "rigid",
         description="rigid: wheelset roll and height follow the rails (thesis Eq. 1); "
-        "elastic: Hertzian penetration law for vertical and roll (single wheelset only)")
+        "elastic: Hertzian penetration law for vertical and roll (single wheelset only); "
+        "table: real-profile contact table (rolling radii, contact angles) supplied at "
+        "assembly (single wheelset only)")
     hertz_coefficient: float = quantity(
         9.19e10, units="N/m^1.5", gt=0,
         description="Hertz constant C in N = C delta^1.5 (from the CONTACT Hertz check case, "

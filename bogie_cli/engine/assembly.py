@@ -40,10 +40,24 @@ def _sd(block: Any) -> dict:
             for axis, name in (("x", "longitudinal"), ("y", "lateral"), ("z", "vertical"))}
 
 
-def build_topology(vehicle: Any, rail_half_distance: float = 0.75) -> Topology:
-    """Topology of a validated vehicle (``VehicleConfig`` or one of its members)."""
+def build_topology(vehicle: Any, rail_half_distance: float = 0.75,
+                   contact_table: Any = None) -> Topology:
+    """Topology of a validated vehicle (``VehicleConfig`` or one of its members).
+
+    ``contact_table`` (a ``ContactTable``) is required when ``contact.normal_contact`` is
+    ``table`` (single wheelset only).
+    """
     v = getattr(vehicle, "root", vehicle)
     cp = contact_parameters(v.contact, rail_half_distance)
+    if cp.normal_contact == "table":
+        if contact_table is None:
+            raise InputError("contact.normal_contact: table needs a contact table built from "
+                             "wheel and rail profiles", field="vehicle.contact.normal_contact")
+        if v.model != "wheelset":
+            raise InputError("real-profile contact tables are supported for the single "
+                             "wheelset only (model A uses conical contact, thesis Eq. 1)",
+                             field="vehicle.contact.normal_contact")
+        cp.normal_contact = "rigid"  # replaced by "table" in build_wheelset
     if v.model == "model_a":
         if cp.normal_contact != "rigid":
             raise InputError("model A supports only contact.normal_contact: rigid (its "
@@ -84,12 +98,13 @@ def build_topology(vehicle: Any, rail_half_distance: float = 0.75) -> Topology:
             yaw_stiffness=v.restraint.yaw_stiffness,
             lateral_damping=v.restraint.lateral_damping,
             yaw_damping=v.restraint.yaw_damping, primary=_sd(v.primary),
-            primary_half_spacing=v.primary_half_spacing, frame=v.frame, name=v.name)
+            primary_half_spacing=v.primary_half_spacing, frame=v.frame, name=v.name,
+            contact_table=contact_table if v.contact.normal_contact == "table" else None)
     raise InputError(f"unknown vehicle model {v.model!r}; expected model_a or wheelset",
                      field="vehicle.model")
 
 
-def assemble(vehicle: Any, track: Any = None) -> AssembledModel:
+def assemble(vehicle: Any, track: Any = None, contact_table: Any = None) -> AssembledModel:
     """Assemble a validated vehicle on a track.
 
     Parameters
@@ -99,6 +114,8 @@ def assemble(vehicle: Any, track: Any = None) -> AssembledModel:
     track : TrackTables or None
         Sampled track (``bogie_cli.track.tables.TrackTables`` or any object with the same
         fields); None gives 1 km of perfect tangent track.
+    contact_table : ContactTable or None
+        Real-profile contact geometry for ``contact.normal_contact: table``.
 
     Returns
     -------
@@ -107,7 +124,8 @@ def assemble(vehicle: Any, track: Any = None) -> AssembledModel:
     rail_half = 0.75
     if track is not None:
         rail_half = 0.5 * float(getattr(track, "rail_centre_distance", 1.5))
-    topo = vehicle if isinstance(vehicle, Topology) else build_topology(vehicle, rail_half)
+    topo = vehicle if isinstance(vehicle, Topology) else build_topology(vehicle, rail_half,
+                                                                        contact_table)
     if track is None:
         trk, start, step = tangent_track()
     else:

@@ -268,6 +268,8 @@ def rhs(
     etvs,
     etvr,
     etvc,
+    ctab,
+    ctg,
     trk,
     start,
     step,
@@ -380,10 +382,24 @@ def rhs(
         cos_r = c0 * cph + s0 * sph
         rl = r0 + lam * yl
         rr = r0 - lam * yr
-        # Creepages (linearised, thesis Eq. 15 for a conical wheelset on the moving track frame).
+        bl = bb
+        br = bb
+        if mode == CM_TABLE:
+            # Real-profile contact: rolling radii, contact angles (wheelset roll included) and
+            # contact-point lateral positions interpolated in the ContactTable at y - y_track.
+            it, wt = _locate(ctg[0], ctg[1], ctab.shape[1], mc[1] - al)
+            rl = _val(ctab, 0, it, wt)
+            rr = _val(ctab, 1, it, wt)
+            dlt = _val(ctab, 2, it, wt)
+            drt = _val(ctab, 3, it, wt)
+            sin_l, cos_l = math.sin(dlt), math.cos(dlt)
+            sin_r, cos_r = math.sin(drt), math.cos(drt)
+            bl = _val(ctab, 4, it, wt)
+            br = -_val(ctab, 5, it, wt)
+        # Creepages (linearised, thesis Eq. 15 for a wheelset on the moving track frame).
         vx, vy, vth, vps = mc[6], mc[7], mc[10], mc[11]
-        xil = -kap * bb + vx / speed - bb * vps / speed - lam * yl / r0 - rl * vth / speed
-        xir = kap * bb + vx / speed + bb * vps / speed + lam * yr / r0 - rr * vth / speed
+        xil = -kap * bl + vx / speed - bl * vps / speed - (rl - r0) / r0 - rl * vth / speed
+        xir = kap * br + vx / speed + br * vps / speed - (rr - r0) / r0 - rr * vth / speed
         lat_rate = vy
         if mode == CM_ELASTIC:
             lat_rate += r0 * mc[9]
@@ -408,11 +424,12 @@ def rhs(
             nr = p[C_CH] * max(pr, 0.0) ** 1.5
             npass = 1
         else:
+            # Rails hold height and roll: vertical and roll balance of the wheelset give Q.
             share = p[C_SHARE]
             fz = force[6 * b + 2] * share
             mx = force[6 * b + 3] * share
-            ql0 = p[C_QS] - 0.5 * fz - 0.5 * mx / bb
-            qr0 = p[C_QS] - 0.5 * fz + 0.5 * mx / bb
+            ql0 = ((2.0 * p[C_QS] - fz) * br - mx) / (bl + br)
+            qr0 = ((2.0 * p[C_QS] - fz) * bl + mx) / (bl + br)
             nl = ql0 / cos_l
             nr = qr0 / cos_r
             npass = 2
@@ -447,17 +464,17 @@ def rhs(
                 yyr += nr * sin_r
             if mode != CM_ELASTIC:
                 # Roll balance of the wheelset with the lateral forces at rail level.
-                mlat = r0 * (yyl + yyr) * 0.5 / bb
+                mlat = (rl * yyl + rr * yyr) / (bl + br)
                 nl = (ql0 - mlat) / cos_l
                 nr = (qr0 + mlat) / cos_r
         ql = nl * cos_l
         qr = nr * cos_r
-        _apply(force, b, 0, px, bb, -rl, fxl)
-        _apply(force, b, 1, px, bb, -rl, yyl)
-        _apply(force, b, 2, px, bb, -rl, ql - p[C_QS])
-        _apply(force, b, 0, px, -bb, -rr, fxr)
-        _apply(force, b, 1, px, -bb, -rr, yyr)
-        _apply(force, b, 2, px, -bb, -rr, qr - p[C_QS])
+        _apply(force, b, 0, px, bl, -rl, fxl)
+        _apply(force, b, 1, px, bl, -rl, yyl)
+        _apply(force, b, 2, px, bl, -rl, ql - p[C_QS])
+        _apply(force, b, 0, px, -br, -rr, fxr)
+        _apply(force, b, 1, px, -br, -rr, yyr)
+        _apply(force, b, 2, px, -br, -rr, qr - p[C_QS])
         force[6 * b + 5] += mzl + mzr
         if record:
             cout[c, 0, O_Y] = yyl
@@ -558,6 +575,8 @@ def integrate(
     etvs,
     etvr,
     etvc,
+    ctab,
+    ctg,
     acc,
     trk,
     start,
@@ -612,6 +631,8 @@ def integrate(
         etvs,
         etvr,
         etvc,
+        ctab,
+        ctg,
         trk,
         start,
         step,
@@ -651,6 +672,8 @@ def integrate(
             etvs,
             etvr,
             etvc,
+            ctab,
+            ctg,
             trk,
             start,
             step,
@@ -686,6 +709,8 @@ def integrate(
             etvs,
             etvr,
             etvc,
+            ctab,
+            ctg,
             trk,
             start,
             step,
@@ -721,6 +746,8 @@ def integrate(
             etvs,
             etvr,
             etvc,
+            ctab,
+            ctg,
             trk,
             start,
             step,
@@ -756,6 +783,8 @@ def integrate(
             etvs,
             etvr,
             etvc,
+            ctab,
+            ctg,
             trk,
             start,
             step,
@@ -799,6 +828,8 @@ def integrate(
                 etvs,
                 etvr,
                 etvc,
+                ctab,
+                ctg,
                 trk,
                 start,
                 step,
@@ -844,6 +875,8 @@ def jacobian(
     etvs,
     etvr,
     etvc,
+    ctab,
+    ctg,
     trk,
     start,
     step,
@@ -884,6 +917,8 @@ def jacobian(
             etvs,
             etvr,
             etvc,
+            ctab,
+            ctg,
             trk,
             start,
             step,
@@ -918,6 +953,8 @@ def jacobian(
             etvs,
             etvr,
             etvc,
+            ctab,
+            ctg,
             trk,
             start,
             step,
@@ -961,6 +998,8 @@ def integrate_batch(
     etvs,
     etvr,
     etvc,
+    ctab,
+    ctg,
     acc,
     trk,
     start,
@@ -1012,6 +1051,8 @@ def integrate_batch(
             etvs,
             etvr,
             etvc,
+            ctab,
+            ctg,
             acc,
             trk,
             start,

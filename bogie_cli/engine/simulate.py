@@ -114,7 +114,8 @@ def _output(model: AssembledModel, speed: float, s0: float, t0: float, times, st
 
 
 def _lin(a: dict) -> tuple:
-    return tuple(a[k] for k in ("eidx", "ecoef", "etps", "etpr", "etpc", "etvs", "etvr", "etvc"))
+    return tuple(a[k] for k in ("eidx", "ecoef", "etps", "etpr", "etpc", "etvs", "etvr", "etvc",
+                                "ctab", "ctg"))
 
 
 def _args(model: AssembledModel):
@@ -232,7 +233,7 @@ def evaluate_rhs(model: AssembledModel, speed: float, state: np.ndarray, distanc
     dx = np.zeros(model.nstate)
     cout = np.zeros((coi.shape[0], 2, N_CONTACT_OUT))
     work = np.zeros(kernels.work_size(bod.shape[0], ndof, stoff.shape[0]))
-    no_acc = args[:20] + args[21:]  # the right-hand side takes no accelerometer table
+    no_acc = args[:22] + args[23:]  # the right-hand side takes no accelerometer table
     kernels.rhs(distance / speed, np.asarray(state, dtype=float), float(speed), *no_acc, dx,
                 cout, record, work)
     return dx, cout

@@ -78,7 +78,7 @@ def state_matrix(model: AssembledModel, speed: float, eps: float = 1e-7) -> np.n
                             a["pmap"], a["minv"], a["eli"], a["elf"], a["ftab"], a["ftab_n"],
                             a["coi"], a["cof"], a["stoff"], a["bst"],
                             *(a[k] for k in ("eidx", "ecoef", "etps", "etpr", "etpc", "etvs",
-                                             "etvr", "etvc")), lin.trk,
+                                             "etvr", "etvc", "ctab", "ctg")), lin.trk,
                             lin.track_start, lin.track_step, lin.ndof, eps)
 
 

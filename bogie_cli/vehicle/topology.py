@@ -130,6 +130,7 @@ class Topology:
     accelerometer_names: list[str] = field(default_factory=list)
     total_mass: float = 0.0
     static_axle_load: float = 0.0
+    contact_table: object = None  # bogie_cli.contact.table.ContactTable for table contacts
 
     # -- bodies and DOFs -------------------------------------------------------------------
     def add_body(self, name: str, mass: float, inertia: tuple[float, float, float],
@@ -318,7 +319,23 @@ class Topology:
             "cof": np.asarray(self.cof, dtype=float).reshape(-1, N_CONTACT_PARAMS),
             "acc": np.asarray(self.accelerometers, dtype=float).reshape(-1, 4),
             **lin,
+            **self.contact_table_arrays(),
         }
+
+    def contact_table_arrays(self) -> dict[str, np.ndarray]:
+        """Kernel form of the contact table (rows r_L, r_R, delta_L, delta_R, y_wheel_L,
+        y_wheel_R, roll, vertical) and its grid (first y, step) [m, rad]."""
+        t = self.contact_table
+        if t is None:
+            return {"ctab": np.zeros((8, 2)), "ctg": np.array([0.0, 1.0])}
+        y = np.asarray(t.lateral_displacement, dtype=float)
+        step = float(y[1] - y[0])
+        if y.size < 2 or not step > 0 or not np.allclose(np.diff(y), step, rtol=1e-6):
+            raise ValueError("ContactTable.lateral_displacement must be a uniform grid")
+        rows = [t.rolling_radius[:, 0], t.rolling_radius[:, 1], t.contact_angle[:, 0],
+                t.contact_angle[:, 1], t.wheel_contact_lateral[:, 0],
+                t.wheel_contact_lateral[:, 1], t.wheelset_roll, t.wheelset_vertical]
+        return {"ctab": np.array(rows, dtype=float), "ctg": np.array([y[0], step])}
 
 
 def _pack_inverse(minv: np.ndarray) -> np.ndarray:

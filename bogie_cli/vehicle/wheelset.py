@@ -23,7 +23,7 @@ def build_wheelset(mass: float, inertia: tuple, contact: ContactParameters, axle
                    yaw_stiffness: float = 0.0, lateral_damping: float = 0.0,
                    yaw_damping: float = 0.0, primary: dict | None = None,
                    primary_half_spacing: float = 1.0, frame: str = "fixed",
-                   name: str = "wheelset") -> Topology:
+                   name: str = "wheelset", contact_table=None) -> Topology:
     """Single wheelset topology.
 
     Parameters
@@ -53,13 +53,25 @@ def build_wheelset(mass: float, inertia: tuple, contact: ContactParameters, axle
         track irregularities: lateral alignment, vertical level, cross level).
     name : str
         Name of the model.
+    contact_table : ContactTable or None
+        Real-profile contact geometry (``bogie_cli.contact.table.ContactTable``); when given,
+        the contact interpolates rolling radii, contact angles and contact positions in it
+        (2 DOF, rails hold height and roll) and r0 is the table's nominal rolling radius.
     """
     topo = Topology(name=name)
+    if contact_table is not None:
+        from dataclasses import replace
+
+        contact = replace(contact, normal_contact="table",
+                          rolling_radius=float(contact_table.nominal_rolling_radius))
+        topo.contact_table = contact_table
+    elif contact.normal_contact == "table":
+        raise ValueError("normal_contact 'table' needs a contact_table")
     r0 = contact.rolling_radius
     elastic = contact.normal_contact == "elastic"
     dofs = ("y", "z", "roll", "yaw", "pitch") if elastic else ("y", "yaw")
     ws = topo.add_body("wheelset_0", mass, inertia, 0.0, r0, dofs=dofs)
-    if not elastic:
+    if contact.normal_contact == "rigid":
         _rail_held(topo, ws, contact, 0)
     topo.static_axle_load = axle_load
     topo.contact("wheelset_0", ws, contact, 0.5 * axle_load)
