@@ -92,6 +92,15 @@ def write_plan(study_path: str | Path, output: str | Path) -> dict:
     text = study_path.read_text(encoding="utf-8")
     design = build_design(study)
     scenarios = study.scenario_entries(study_path.parent)
+    if scenarios:
+        # Validate every input path against the scenario schema now, before an array is
+        # submitted: a typo would otherwise fail every run on the cluster.
+        from bogie_cli.config.scenario import load_scenario
+        from bogie_cli.studies.gsa import row_overrides
+
+        for _, path, overrides in scenarios:
+            load_scenario(path, {**overrides, **row_overrides(study, design.inputs[0])},
+                          study.seed)
     labels = output_labels(study, [name for name, _, _ in scenarios])
     digest = plan_hash(text, design.inputs)
     seed = -1 if study.seed is None else int(study.seed)
