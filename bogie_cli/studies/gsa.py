@@ -358,8 +358,29 @@ def read_gsa(path: str | Path) -> dict:
     return data
 
 
+def _summarize_workflow_file(path: Path, filetype: str) -> dict:
+    import h5py
+
+    with h5py.File(path, "r") as h5:
+        summary = {"file": str(path), "filetype": filetype,
+                   "status": str(h5.attrs.get("status", "")),
+                   "plan_hash": str(h5.attrs.get("plan_hash", ""))}
+        for key in ("method", "runs", "shard_index", "shard_count"):
+            if key in h5.attrs:
+                value = h5.attrs[key]
+                summary[key] = value.item() if hasattr(value, "item") else str(value)
+        if "status" in h5 and isinstance(h5["status"], h5py.Dataset):
+            status = _read_strings(h5["status"])
+            summary["rows_done"] = len(status)
+            summary["rows_failed"] = sum(1 for item in status if item != "ok")
+    lines = [f"{path}: {filetype}"] + [f"  {k}: {v}" for k, v in summary.items()
+                                       if k not in ("file", "filetype")]
+    summary["text"] = "\n".join(lines)
+    return summary
+
+
 def summarize_gsa(path: str | Path) -> dict:
-    """Summary of a ``bogie.gsa`` file for ``bogie inspect``.
+    """Summary of a ``bogie.gsa`` file (or a plan/part/runs file) for ``bogie inspect``.
 
     Parameters
     ----------
@@ -369,11 +390,21 @@ def summarize_gsa(path: str | Path) -> dict:
     Returns
     -------
     dict
-        ``filetype``, ``method``, ``runs``, ``inputs``, ``warnings`` and per output label
-        ``{mean, variance, first_order: {input: S_i}, total_order: {input: S_Ti}, ranking}``.
+        ``file``, ``filetype``, ``status``, ``method``, ``runs``, ``inputs``, ``warnings``, per
+        output label ``{mean, variance, first_order: {input: S_i}, total_order: {input: S_Ti},
+        ranking}`` under ``outputs``, and ``text``, a printable table.
     """
+    from bogie_cli.io.hdf5 import open_result
+
+    with open_result(path) as h5:
+        filetype = str(h5.attrs["filetype"])
+        status = str(h5.attrs.get("status", ""))
+    if filetype != GSA_FILETYPE:
+        return _summarize_workflow_file(Path(path), filetype)
     data = read_gsa(path)
     outputs = {}
+    lines = [f"{path}: {GSA_FILETYPE} ({data['method']}, {data['runs']} runs, status {status})"]
+    width = max(len(name) for name in data["inputs"])
     for label, entry in data["indices"].items():
         outputs[label] = {
             "mean": entry.get("mean"),
@@ -382,8 +413,16 @@ def summarize_gsa(path: str | Path) -> dict:
             "total_order": dict(zip(data["inputs"], map(float, entry["total_order"]), strict=True)),
             "ranking": list(entry.get("ranking", [])),
         }
-    return {"filetype": GSA_FILETYPE, "method": data["method"], "runs": data["runs"],
-            "inputs": data["inputs"], "warnings": data["warnings"], "outputs": outputs}
+        lines.append(f"  {label}: mean {entry.get('mean', float('nan')):.6g}, "
+                     f"variance {entry.get('variance', float('nan')):.6g}")
+        for name in outputs[label]["ranking"]:
+            lines.append(f"    {name:<{width}}  S_i {outputs[label]['first_order'][name]:8.4f}"
+                         f"  S_Ti {outputs[label]['total_order'][name]:8.4f}")
+    for text in data["warnings"]:
+        lines.append(f"  warning: {text}")
+    return {"file": str(path), "filetype": GSA_FILETYPE, "status": status,
+            "method": data["method"], "runs": data["runs"], "inputs": data["inputs"],
+            "warnings": data["warnings"], "outputs": outputs, "text": "\n".join(lines)}
 
 
 def plot_gsa(path: str | Path, out_dir: str | Path) -> list[Path]:
