@@ -180,7 +180,7 @@ class ContactSearchSettings:
     jump_distance: float = 3.0e-3
     distinct_distance: float = 1.0e-3
     scan_step: float = 0.5e-3
-    probe_step: float = 0.5e-3
+    probe_step: float = 1.0e-3
     probe_gap: float = 1.0e-3
     min_lateral_curvature: float = 0.05
 
@@ -430,34 +430,9 @@ def _residual_norm(r, scale):
 
 
 @njit(cache=True)
-def newton_contact_nb(s, centre, rot, wheel_offset, rail_y, rail_z, inclination,
-                      wheel_knots, wheel_coef, rail_knots, rail_coef, tolerance, max_iterations):
-    """Damped Newton-Raphson solution of thesis Eq. 22 from the guess ``s`` (updated in place).
-
-    Steps are limited (2 mm on the profiles, 0.05 rad in angle) and halved while the residual
-    grows (backtracking), which keeps the iteration on the branch of the seed.
-
-    Parameters
-    ----------
-    s : ndarray, shape (4,)
-        Initial guess, overwritten with the solution [m, m, m, rad].
-    centre, rot, wheel_offset, rail_y, rail_z, inclination, wheel_knots, wheel_coef, \
-rail_knots, rail_coef
-        As in :func:`residual_jacobian_nb`.
-    tolerance : float
-        Convergence threshold on the scaled step [m].
-    max_iterations : int
-        Iteration limit [-].
-
-    Returns
-    -------
-    converged : bool
-        True when the step and residual fell below the tolerance inside both profiles' ranges.
-    delta : float
-        ``r_wr . n_r`` at the solution (thesis Eq. 23; < 0 in contact) [m].
-    iterations : int
-        Newton iterations used [-].
-    """
+def _newton_core_nb(s, centre, rot, wheel_offset, rail_y, rail_z, inclination,
+                    wheel_knots, wheel_coef, rail_knots, rail_coef, tolerance, max_iterations):
+    """Damped Newton-Raphson core of :func:`newton_contact_nb` (no range check)."""
     r = np.empty(4)
     jac = np.empty((4, 4))
     step = np.empty(4)
@@ -470,6 +445,7 @@ rail_knots, rail_coef
     norm = _residual_norm(r, scale)
     converged = False
     iterations = 0
+    relaxed = 0
     for _ in range(max_iterations):
         iterations += 1
         rhs = np.empty(4)
@@ -498,6 +474,13 @@ rail_knots, rail_coef
             if n_try <= norm * (1.0 - 1.0e-4 * lim) or n_try < 1.0e-14:
                 accepted = True
                 break
+            # Non-monotone safeguard: Newton may raise the residual for a few steps on its way
+            # (curved flange flanks); allow that a limited number of times while it stays
+            # within a factor 10, otherwise backtrack.
+            if relaxed < 6 and n_try < 10.0 * norm:
+                relaxed += 1
+                accepted = True
+                break
             lim *= 0.5
         if not accepted:
             # No descent along the Newton direction: accept the tiny step only if already
@@ -518,13 +501,125 @@ rail_knots, rail_coef
         if size < tolerance:
             converged = True
             break
-    if converged:
-        nw = wheel_knots.size
-        nrl = rail_knots.size
-        if (s[2] < wheel_knots[0] or s[2] > wheel_knots[nw - 1] or s[1] < rail_knots[0]
-                or s[1] > rail_knots[nrl - 1] or abs(s[3]) > 0.5):
-            converged = False
     return converged, delta, iterations
+
+
+@njit(cache=True)
+def _in_range(s, wheel_knots, rail_knots):
+    return (wheel_knots[0] <= s[2] <= wheel_knots[wheel_knots.size - 1]
+            and rail_knots[0] <= s[1] <= rail_knots[rail_knots.size - 1] and abs(s[3]) <= 0.5)
+
+
+@njit(cache=True)
+def _levenberg_marquardt_nb(s, centre, rot, wheel_offset, rail_y, rail_z, inclination,
+                            wheel_knots, wheel_coef, rail_knots, rail_coef, max_iterations):
+    """Levenberg-Marquardt on thesis Eq. 22 (fallback for nearly conformal contact).
+
+    Where the wheel and rail curvatures almost match (S1002 flange root on the UIC60 gauge
+    corner, both about R13) the Jacobian is nearly singular and Newton cycles; the damped
+    normal equations ``(J^T W J + lam diag) ds = -J^T W r`` always descend.
+    """
+    r = np.empty(4)
+    jac = np.empty((4, 4))
+    r_try = np.empty(4)
+    jac_try = np.empty((4, 4))
+    trial = np.empty(4)
+    weight = np.array([1.0, 1.0, 0.25, 1.0])  # equation 2 is a slope: scale as in Newton
+    delta = residual_jacobian_nb(s, centre, rot, wheel_offset, rail_y, rail_z, inclination,
+                                 wheel_knots, wheel_coef, rail_knots, rail_coef, r, jac)
+    norm = _residual_norm(r, 0.5)
+    lam = 1.0e-3
+    for it in range(max_iterations):
+        if norm < 1.0e-13:
+            return True, delta, it
+        a = np.empty((4, 4))
+        g = np.empty(4)
+        for i in range(4):
+            g[i] = 0.0
+            for k in range(4):
+                g[i] -= jac[k, i] * weight[k] * r[k]
+            for j in range(4):
+                acc = 0.0
+                for k in range(4):
+                    acc += jac[k, i] * weight[k] * jac[k, j]
+                a[i, j] = acc
+        improved = False
+        for _ in range(12):
+            m = a.copy()
+            rhs = g.copy()
+            for i in range(4):
+                m[i, i] *= 1.0 + lam
+            step = np.empty(4)
+            if not _solve4(m, rhs, step):
+                lam *= 10.0
+                continue
+            for i in range(4):
+                trial[i] = s[i] + step[i]
+            d_try = residual_jacobian_nb(trial, centre, rot, wheel_offset, rail_y, rail_z,
+                                         inclination, wheel_knots, wheel_coef, rail_knots,
+                                         rail_coef, r_try, jac_try)
+            n_try = _residual_norm(r_try, 0.5)
+            if n_try < norm:
+                improved = True
+                lam = max(lam / 3.0, 1.0e-12)
+                break
+            lam *= 4.0
+        if not improved:
+            return norm < 1.0e-12, delta, it
+        for i in range(4):
+            s[i] = trial[i]
+            r[i] = r_try[i]
+            for j in range(4):
+                jac[i, j] = jac_try[i, j]
+        delta = d_try
+        norm = n_try
+    return norm < 1.0e-12, delta, max_iterations
+
+
+@njit(cache=True)
+def newton_contact_nb(s, centre, rot, wheel_offset, rail_y, rail_z, inclination,
+                      wheel_knots, wheel_coef, rail_knots, rail_coef, tolerance, max_iterations):
+    """Solve thesis Eq. 22 from the guess ``s`` (updated in place): damped Newton-Raphson,
+    with Levenberg-Marquardt from the same guess when Newton does not converge.
+
+    Newton's steps are limited (2 mm on the profiles, 0.05 rad in angle) and halved while the
+    residual grows (backtracking), which keeps the iteration on the branch of the seed; a few
+    non-monotone steps (residual up to 10 times larger) are allowed, as plain Newton needs
+    them on strongly curved profile parts.
+
+    Parameters
+    ----------
+    s : ndarray, shape (4,)
+        Initial guess, overwritten with the solution [m, m, m, rad].
+    centre, rot, wheel_offset, rail_y, rail_z, inclination, wheel_knots, wheel_coef, \
+rail_knots, rail_coef
+        As in :func:`residual_jacobian_nb`.
+    tolerance : float
+        Convergence threshold on the scaled step [m].
+    max_iterations : int
+        Iteration limit [-].
+
+    Returns
+    -------
+    converged : bool
+        True when a solution inside both profiles' ranges was found.
+    delta : float
+        ``r_wr . n_r`` at the solution (thesis Eq. 23; < 0 in contact) [m].
+    iterations : int
+        Iterations used (Newton plus Levenberg-Marquardt) [-].
+    """
+    seed = s.copy()
+    ok, delta, it = _newton_core_nb(s, centre, rot, wheel_offset, rail_y, rail_z, inclination,
+                                    wheel_knots, wheel_coef, rail_knots, rail_coef, tolerance,
+                                    max_iterations)
+    if ok and _in_range(s, wheel_knots, rail_knots):
+        return True, delta, it
+    for i in range(4):
+        s[i] = seed[i]
+    ok, delta, it2 = _levenberg_marquardt_nb(s, centre, rot, wheel_offset, rail_y, rail_z,
+                                             inclination, wheel_knots, wheel_coef, rail_knots,
+                                             rail_coef, 2 * max_iterations)
+    return ok and _in_range(s, wheel_knots, rail_knots), delta, it + it2
 
 
 @njit(cache=True)
@@ -534,24 +629,58 @@ def _station_gap_nb(centre, rot, wheel_offset, rail_y, rail_z, inclination, whee
 
     Returns ``(gap [m], x [m], s2r [m])``; the gap is 1e9 when the point is off the rail.
     """
-    ca = math.cos(inclination)
-    sa = math.sin(inclination)
+    return _station_gap_sc_nb(centre, rot, wheel_offset, rail_y, rail_z, math.cos(inclination),
+                              math.sin(inclination), wheel_knots, wheel_coef, rail_knots,
+                              rail_coef, w, math.sin(beta), math.cos(beta))
+
+
+@njit(cache=True)
+def _station_gap_sc_nb(centre, rot, wheel_offset, rail_y, rail_z, ca, sa, wheel_knots,
+                       wheel_coef, rail_knots, rail_coef, w, sb, cb):
+    """:func:`_station_gap_nb` with the sines and cosines precomputed (the probe's hot loop)."""
     g, _, _ = spline_eval_nb(wheel_knots, wheel_coef, w)
-    sb = math.sin(beta)
-    cb = math.cos(beta)
-    px = centre[0] + rot[0, 0] * g * sb + rot[0, 1] * (wheel_offset + w) - rot[0, 2] * g * cb
-    py = centre[1] + rot[1, 0] * g * sb + rot[1, 1] * (wheel_offset + w) - rot[1, 2] * g * cb
-    pz = centre[2] + rot[2, 0] * g * sb + rot[2, 1] * (wheel_offset + w) - rot[2, 2] * g * cb
+    lat = wheel_offset + w
+    px = centre[0] + rot[0, 0] * g * sb + rot[0, 1] * lat - rot[0, 2] * g * cb
+    py = centre[1] + rot[1, 0] * g * sb + rot[1, 1] * lat - rot[1, 2] * g * cb
+    pz = centre[2] + rot[2, 0] * g * sb + rot[2, 1] * lat - rot[2, 2] * g * cb
     # Rail coordinate below the point: rail_y + ca u - sa f(u) = y, by fixed point.
     u = (py - rail_y) / ca
     if sa != 0.0:
         for _ in range(3):
             f, _, _ = spline_eval_nb(rail_knots, rail_coef, u)
             u = (py - rail_y + sa * f) / ca
-    f, _, _ = spline_eval_nb(rail_knots, rail_coef, u)
     if u < rail_knots[0] or u > rail_knots[rail_knots.size - 1]:
         return 1.0e9, px, u
+    f, _, _ = spline_eval_nb(rail_knots, rail_coef, u)
     return pz - (rail_z + sa * u + ca * f), px, u
+
+
+@njit(cache=True)
+def _station_gap_yawed_nb(centre, rot, wheel_offset, rail_y, rail_z, inclination, wheel_knots,
+                          wheel_coef, rail_knots, rail_coef, w, beta0):
+    """Vertical gap at wheel station ``w``, minimised over the wheel angle.
+
+    Under yaw the point of a wheel circle closest to a sloping rail is not its lowest point:
+    with the rail slope ``k = dz/dy`` below the point, the gap ``z(beta) - f(y(beta))`` is
+    stationary at ``tan(beta) = -(A20 - k A10) / (A22 - k A12)`` (two fixed-point passes), which
+    moves a flange contact by millimetres ahead of or behind the axle.
+
+    Returns ``(gap [m], x [m], s2r [m], beta [rad])``.
+    """
+    ca = math.cos(inclination)
+    sa = math.sin(inclination)
+    beta = beta0
+    gap, x, u = _station_gap_nb(centre, rot, wheel_offset, rail_y, rail_z, inclination,
+                                wheel_knots, wheel_coef, rail_knots, rail_coef, w, beta)
+    for _ in range(2):
+        if gap >= 1.0e8:
+            break
+        _, fp, _ = spline_eval_nb(rail_knots, rail_coef, u)
+        k = (sa + ca * fp) / (ca - sa * fp)
+        beta = math.atan2(-(rot[2, 0] - k * rot[1, 0]), rot[2, 2] - k * rot[1, 2])
+        gap, x, u = _station_gap_nb(centre, rot, wheel_offset, rail_y, rail_z, inclination,
+                                    wheel_knots, wheel_coef, rail_knots, rail_coef, w, beta)
+    return gap, x, u, beta
 
 
 @njit(cache=True)
@@ -589,10 +718,11 @@ rail_knots, rail_coef
     gap = np.empty(nst)
     xs = np.empty(nst)
     us = np.empty(nst)
+    betas = np.empty(nst)
     for j in range(nst):
-        gap[j], xs[j], us[j] = _station_gap_nb(centre, rot, wheel_offset, rail_y, rail_z,
-                                               inclination, wheel_knots, wheel_coef,
-                                               rail_knots, rail_coef, w0 + j * h, beta)
+        gap[j], xs[j], us[j], betas[j] = _station_gap_yawed_nb(
+            centre, rot, wheel_offset, rail_y, rail_z, inclination, wheel_knots, wheel_coef,
+            rail_knots, rail_coef, w0 + j * h, beta)
     k = seeds.shape[0]
     count = 0
     used = np.zeros(nst, dtype=np.bool_)
@@ -616,7 +746,7 @@ rail_knots, rail_coef
         seeds[count, 0] = xs[best]
         seeds[count, 1] = us[best]
         seeds[count, 2] = w0 + best * h
-        seeds[count, 3] = beta
+        seeds[count, 3] = betas[best]
         count += 1
     return count
 
@@ -755,16 +885,18 @@ probe_gap, min_lateral_curvature
     nst = int((wheel_knots[nw - 1] - w0) / probe_step) + 1
     g_prev2 = 1.0e9
     g_prev = 1.0e9
-    x_prev = 0.0
-    u_prev = 0.0
+    ca = math.cos(inclination)
+    sa = math.sin(inclination)
+    sb0 = math.sin(beta0)
+    cb0 = math.cos(beta0)
     for j in range(nst + 1):
         if j < nst:
-            g_now, x_now, u_now = _station_gap_nb(centre, rot, wheel_offset, rail_y,
-                                                  rail_z, inclination, wheel_knots,
-                                                  wheel_coef, rail_knots, rail_coef,
-                                                  w0 + j * probe_step, beta0)
+            # Lowest circle points only (cheap); the seed's angle is refined below.
+            g_now, _, _ = _station_gap_sc_nb(
+                centre, rot, wheel_offset, rail_y, rail_z, ca, sa, wheel_knots, wheel_coef,
+                rail_knots, rail_coef, w0 + j * probe_step, sb0, cb0)
         else:
-            g_now, x_now, u_now = 1.0e9, 0.0, 0.0
+            g_now = 1.0e9
         # Station j-1 is a local minimum below the probe gap: seed Newton there.
         if j >= 1 and g_prev < probe_gap and g_prev <= g_prev2 and g_prev <= g_now:
             w_prev = w0 + (j - 1) * probe_step
@@ -773,10 +905,10 @@ probe_gap, min_lateral_curvature
                 if abs(cand[c, 2] - w_prev) < 1.5 * probe_step:
                     near = True
             if not near and n_newton < 8:
-                s[0] = x_prev
-                s[1] = u_prev
+                _, s[0], s[1], s[3] = _station_gap_yawed_nb(
+                    centre, rot, wheel_offset, rail_y, rail_z, inclination, wheel_knots,
+                    wheel_coef, rail_knots, rail_coef, w_prev, beta0)
                 s[2] = w_prev
-                s[3] = beta0
                 ok, delta, _ = newton_contact_nb(s, centre, rot, wheel_offset, rail_y,
                                                  rail_z, inclination, wheel_knots,
                                                  wheel_coef, rail_knots, rail_coef,
@@ -787,8 +919,6 @@ probe_gap, min_lateral_curvature
                                             distinct_distance)
         g_prev2 = g_prev
         g_prev = g_now
-        x_prev = x_now
-        u_prev = u_now
     if need_scan or n_cand == 0:
         seeds = np.empty((3, 4))
         n_seeds = scan_seeds_nb(centre, rot, wheel_offset, rail_y, rail_z, inclination,
@@ -1006,7 +1136,7 @@ def max_penetration(pose, wheel, rail, track, side, settings=None) -> float:
 
 
 def rigid_contact_pose(lateral_displacement, yaw_angle, wheel, rail, track,
-                       penetration=0.0, settings=None, iterations=30):
+                       penetration=0.0, settings=None, iterations=30, initial=(0.0, 0.0)):
     """Vertical displacement and roll that give both wheels the same given penetration.
 
     Used to put a wheelset on the rails for geometric checks (e.g. the Manchester benchmark,
@@ -1027,29 +1157,49 @@ def rigid_contact_pose(lateral_displacement, yaw_angle, wheel, rail, track,
     settings : ContactSearchSettings, optional
         Numerical settings.
     iterations : int
-        Fixed-point iterations [-].
+        Newton iterations [-].
+    initial : tuple of float
+        Starting ``(z, roll)``, e.g. the solution at a neighbouring lateral displacement
+        (continuation; needed deep in flange contact) [m], [rad].
 
     Returns
     -------
     tuple of float
         ``(z, roll)`` [m], [rad].
     """
-    z = 0.0
-    roll = 0.0
-    half = track.wheel_offset
-    for _ in range(iterations):
+    def errors(z, roll):
         pose = np.array([0.0, lateral_displacement, z, yaw_angle, roll, 0.0])
-        p_left = max_penetration(pose, wheel, rail, track, 0, settings)
-        p_right = max_penetration(pose, wheel, rail, track, 1, settings)
-        # d p / d z = -1 on both wheels; d p_left / d roll ~ -L, d p_right / d roll ~ +L.
-        e_left = p_left - penetration
-        e_right = p_right - penetration
-        dz = 0.5 * (e_left + e_right)
-        droll = (e_left - e_right) / (2.0 * half)
-        z += dz
-        roll += droll
-        if abs(dz) < 1.0e-10 and abs(droll) * half < 1.0e-10:
+        return np.array([max_penetration(pose, wheel, rail, track, side, settings)
+                         for side in (0, 1)]) - penetration
+
+    # Newton on (z, roll) with a finite-difference Jacobian: on a flange the penetration
+    # changes with z by cos(contact angle) only, so a fixed-point iteration would not converge.
+    x = np.array(initial, dtype=float)
+    e = errors(*x)
+    h = 1.0e-7
+    for _ in range(iterations):
+        jac = np.empty((2, 2))
+        for j in range(2):
+            xp = x.copy()
+            xp[j] += h
+            jac[:, j] = (errors(*xp) - e) / h
+        step = np.linalg.solve(jac, -e)
+        # Limit the step to 1 mm / 2 mrad so that a jump of the contact cannot throw it off,
+        # and halve it while a wheel would lose every solution (lifted far off the rail).
+        scale = min(1.0, 1.0e-3 / max(abs(step[0]), 1e-300), 2.0e-3 / max(abs(step[1]), 1e-300))
+        for _ in range(20):
+            try:
+                e_new = errors(*(x + scale * step))
+                break
+            except ValueError:
+                scale *= 0.5
+        else:
+            raise ValueError("no rigid contact position found")
+        x = x + scale * step
+        e = e_new
+        if np.max(np.abs(e)) < 1.0e-11:
             break
+    z, roll = float(x[0]), float(x[1])
     return z, roll
 
 
