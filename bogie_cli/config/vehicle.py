@@ -156,6 +156,10 @@ class ContactConfig(StrictModel):
         9.19e10, units="N/m^1.5", gt=0,
         description="Hertz constant C in N = C delta^1.5 (from the CONTACT Hertz check case, "
         "REFERENCES 3.2: 82 kN at 0.09266 mm approach)")
+    normal_damping: float = quantity(
+        1.0e5, units="N s/m", ge=0,
+        description="Viscous damping of the elastic normal contact per wheel (assumed: about "
+        "5 % of critical for the wheelset on its Hertz springs; not a published value)")
 
     class Flange(StrictModel):
         """Flange contact as a stiff lateral spring beyond the clearance."""

@@ -31,6 +31,7 @@ def contact_parameters(contact: Any, rail_half_distance: float = 0.75) -> Contac
         flange_stiffness=contact.flange.stiffness,
         normal_contact=contact.normal_contact,
         hertz_coefficient=contact.hertz_coefficient,
+        normal_damping=contact.normal_damping,
         rail_half_distance=rail_half_distance,
     )
 

@@ -40,6 +40,7 @@ from bogie_cli.vehicle.codes import (  # noqa: F401  (re-exported for callers)
     C_CCONE,
     C_CH,
     C_CLEAR,
+    C_CN,
     C_DELTA0,
     C_F11,
     C_F22,
@@ -420,8 +421,20 @@ def rhs(
         if mode == CM_ELASTIC:
             pl = p[C_DELTA0] - (mc[2] + bb * mc[3]) + lam * yl + vl + 0.5 * cl
             pr = p[C_DELTA0] - (mc[2] - bb * mc[3]) - lam * yr + vl - 0.5 * cl
-            nl = p[C_CH] * max(pl, 0.0) ** 1.5
-            nr = p[C_CH] * max(pr, 0.0) ** 1.5
+            # Penetration rates, for the normal contact damping (rail velocities from the
+            # distance derivatives of the irregularities).
+            dvl = speed * stv[kc, TR_VL + TR_DERIV_SHIFT]
+            dcl = speed * stv[kc, TR_CL + TR_DERIV_SHIFT]
+            dal = speed * stv[kc, TR_AL + TR_DERIV_SHIFT]
+            dgd = speed * stv[kc, TR_GD + TR_DERIV_SHIFT]
+            vpl = -(mc[8] + bb * mc[9]) + lam * (vy - dal - 0.5 * dgd) + dvl + 0.5 * dcl
+            vpr = -(mc[8] - bb * mc[9]) - lam * (vy - dal + 0.5 * dgd) + dvl - 0.5 * dcl
+            nl = 0.0
+            nr = 0.0
+            if pl > 0.0:
+                nl = max(p[C_CH] * pl**1.5 + p[C_CN] * vpl, 0.0)
+            if pr > 0.0:
+                nr = max(p[C_CH] * pr**1.5 + p[C_CN] * vpr, 0.0)
             npass = 1
         else:
             # Rails hold height and roll: vertical and roll balance of the wheelset give Q.

@@ -22,7 +22,8 @@ FLAG_GRAVITY, FLAG_SPIN = 1, 2
 C_R0, C_LAM, C_B, C_F11, C_F22, C_F23, C_F33, C_MU = 0, 1, 2, 3, 4, 5, 6, 7
 C_CLEAR, C_KFL, C_QS, C_CH, C_DELTA0, C_PX, C_BRAIL, C_SHARE = 8, 9, 10, 11, 12, 13, 14, 15
 C_SCONE, C_CCONE = 16, 17  # sin and cos of the cone angle atan(lambda)
-N_CONTACT_PARAMS = 18
+C_CN = 18  # normal contact damping of the elastic law [N s/m]
+N_CONTACT_PARAMS = 19
 
 # Contact output columns, per contact and side.
 O_Y, O_Q, O_FX, O_FY, O_MZ, O_XIX, O_XIY, O_SPIN, O_N, O_YREL = range(10)

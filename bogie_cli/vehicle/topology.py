@@ -17,6 +17,7 @@ from bogie_cli.vehicle.codes import (
     C_CCONE,
     C_CH,
     C_CLEAR,
+    C_CN,
     C_DELTA0,
     C_F11,
     C_F22,
@@ -85,6 +86,8 @@ class ContactParameters:
         ``rigid`` (roll/height follow the rails) or ``elastic`` (Hertzian penetration).
     hertz_coefficient : float
         C in N = C delta^1.5 [N/m^1.5].
+    normal_damping : float
+        Viscous damping of the elastic normal contact per wheel [N s/m].
     rail_half_distance : float
         Half the rail-centre distance, converts cross level to roll [m].
     """
@@ -104,6 +107,7 @@ class ContactParameters:
     flange_stiffness: float = 2.0e7
     normal_contact: str = "rigid"
     hertz_coefficient: float = 9.19e10
+    normal_damping: float = 1.0e5
     rail_half_distance: float = 0.75
 
 
@@ -249,6 +253,7 @@ class Topology:
         row[C_KFL] = params.flange_stiffness
         row[C_QS] = static_wheel_load
         row[C_CH] = params.hertz_coefficient
+        row[C_CN] = params.normal_damping
         cos_cone = 1.0 / np.sqrt(1.0 + params.conicity**2)
         row[C_DELTA0] = (static_wheel_load / cos_cone / params.hertz_coefficient) ** (2.0 / 3.0)
         row[C_PX] = longitudinal_offset
