@@ -180,7 +180,7 @@ class ContactSearchSettings:
     jump_distance: float = 3.0e-3
     distinct_distance: float = 1.0e-3
     scan_step: float = 0.5e-3
-    probe_step: float = 1.0e-3
+    probe_step: float = 0.5e-3
     probe_gap: float = 1.0e-3
     min_lateral_curvature: float = 0.05
 
