@@ -144,3 +144,27 @@ def test_elastic_wheelset_bounce_frequency_matches_hertz_and_primary_stiffness()
     closest = ev[np.argmin(np.abs(np.abs(ev.imag) - expected))]
     # The vertical mode couples weakly with roll/lateral through the cone; 1 %.
     assert abs(closest.imag) == pytest.approx(expected, rel=0.01)
+
+
+@pytest.mark.parametrize("frame, expected_per_wheel", [("fixed", 1220e3 * 1e-3),
+                                                       ("track_following", 0.0)])
+def test_elastic_wheelset_quasi_static_wheel_load_from_vertical_level(frame, expected_per_wheel):
+    """Paper B wheelset on 1 mm of vertical level at a 200 m wavelength (0.1 Hz at 20 m/s):
+    quasi-static, so the wheel load change is the axle-box spring force k_z x level (frame
+    fixed) or nothing (frame follows the track)."""
+    from bogie_cli.track.tables import TrackTables
+
+    s = np.arange(-10.0, 300.0, 0.25)
+    z = np.zeros_like(s)
+    level = 1e-3 * np.sin(2 * np.pi * s / 200.0)
+    track = TrackTables(start=-10.0, step=0.25, curvature=z, cant_angle=z,
+                        lateral_alignment=z, vertical_level=level, cross_level=z,
+                        gauge_deviation=z, nominal_gauge=1.435, rail_centre_distance=1.5)
+    cp = ContactParameters(normal_contact="elastic", law="linear", conicity=0.2)
+    model = assemble(build_wheelset(1813.0, (1120.0, 112.0, 1120.0), cp, 109.1e3,
+                                    support="primary", frame=frame), track)
+    out = run_simulation(model, 20.0, 12.0, start_distance=0.0)
+    at_crest = np.argmin(np.abs(out.distance - 50.0))  # level = +1 mm at s = 50 m
+    dq = out.vertical_force[at_crest, 0, 0] - 109.1e3 / 2
+    # Inertia adds m (2 pi f)^2 x 1 mm = 0.7 N; 2 % of the spring force (or 30 N absolute).
+    assert dq == pytest.approx(expected_per_wheel, rel=0.02, abs=30.0)
