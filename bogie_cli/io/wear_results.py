@@ -41,7 +41,8 @@ from bogie_cli.io.hdf5 import atomic_h5, open_result, write_dataset, write_metri
 from bogie_cli.post.wear import archard_volume, energy_rms, wear_number
 
 __all__ = ["StoredMotion", "WearGeometry", "read_stored_motion", "compute_wear",
-           "wear_metrics_from_arrays", "write_wear_results", "postprocess_wear_file"]
+           "wear_metrics_from_arrays", "write_wear_results", "postprocess_wear_file",
+           "write_motion_file"]
 
 GROUP = "wear_postprocessor"
 METRIC_GROUP = "wear_ecfa"
@@ -438,3 +439,45 @@ def postprocess_wear_file(path: str | Path, wheel_profile=None, rail_profile=Non
     result = compute_wear(motion, geometry, settings, normal_force)
     write_wear_results(path, result, geometry, settings, motion.assumed_zero)
     return result
+
+
+def write_motion_file(path: str | Path, time, speed: float, states, track,
+                      scenario_text: str = "") -> None:
+    """Write wheelset motion in the layout :func:`read_stored_motion` reads (tests, benches).
+
+    Parameters
+    ----------
+    path : str or Path
+        File to create (atomically).
+    time : array_like, shape (n,)
+        Instants [s].
+    speed : float
+        Reference speed V, stored as the root attribute ``speed`` [m/s].
+    states : array_like, shape (n_wheelsets, n, 12)
+        Order of ``STATE_QUANTITIES`` [m, rad, m/s, rad/s].
+    track : array_like, shape (n_wheelsets, n, 6)
+        Order of ``TRACK_QUANTITIES`` [m, 1/m, rad].
+    scenario_text : str
+        Scenario YAML stored as ``scenario``.
+    """
+    from bogie_cli.io.hdf5 import write_header, write_text
+
+    units = {"displacement": "m", "angle": "rad", "velocity": "m/s", "rate": "rad/s"}
+    track_units = ("m", "m", "m", "m", "1/m", "rad")
+    time = np.asarray(time, dtype=float)
+    states = np.asarray(states, dtype=float)
+    track = np.asarray(track, dtype=float)
+    with atomic_h5(path) as h5:
+        write_header(h5, "bogie.simulation", "ok")
+        h5.attrs["speed"] = float(speed)
+        write_text(h5, "scenario", scenario_text)
+        write_dataset(h5, "time", time, "s", "sample instants")
+        write_dataset(h5, "distance", speed * time, "m", "distance travelled")
+        for w in range(states.shape[0]):
+            group = h5.require_group(f"states/wheelset_{w}")
+            for j, q in enumerate(STATE_QUANTITIES):
+                unit = units[q.rsplit("_", 1)[-1]]
+                write_dataset(group, q, states[w, :, j], unit, f"wheelset {w} {q}")
+            tgroup = h5.require_group(f"track/wheelset_{w}")
+            for j, q in enumerate(TRACK_QUANTITIES):
+                write_dataset(tgroup, q, track[w, :, j], track_units[j], q)

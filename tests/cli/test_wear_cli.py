@@ -1,0 +1,127 @@
+"""``bogie wear``: adds its group and metrics atomically and leaves the rest of the file alone."""
+
+from __future__ import annotations
+
+import hashlib
+import math
+from pathlib import Path
+
+import h5py
+import numpy as np
+import pytest
+
+from bogie_cli.contact import ecfa
+from bogie_cli.io.profile_files import read_profile
+from bogie_cli.io.wear_results import write_motion_file
+
+PROFILES = Path(__file__).resolve().parents[2] / "profiles"
+WHEEL = PROFILES / "s1002_wheel_mbench_v3.prw"
+RAIL = PROFILES / "uic60_rail_mbench_v3_canted_1in40.prr"
+SPEED = 40.0
+
+
+def synthetic_motion(n=300, dt=1.0e-3, wheelsets=2, amplitude=2.0e-3, frequency=2.0,
+                     penetration=8.0e-5):
+    """Kinematic hunting on the Manchester geometry: rigid-contact z and roll, pressed down."""
+    setup = ecfa.contact_setup(read_profile(WHEEL), read_profile(RAIL), 1.435, 1.360, 0.460,
+                               inclination=0.0)
+    grid = np.linspace(-1.1 * amplitude, 1.1 * amplitude, 9)
+    z_grid, roll_grid = [], []
+    start = (0.0, 0.0)
+    for y in grid:
+        start = ecfa.rigid_contact_pose(y, 0.0, *setup, initial=start)
+        z_grid.append(start[0])
+        roll_grid.append(start[1])
+    t = np.arange(n) * dt
+    states = np.zeros((wheelsets, n, 12))
+    track = np.zeros((wheelsets, n, 6))
+    for w in range(wheelsets):
+        phase = 2 * math.pi * frequency * t - 0.3 * w
+        y = amplitude * np.sin(phase)
+        psi = 1.5e-3 * np.cos(phase)
+        states[w, :, 1] = y
+        states[w, :, 2] = np.interp(y, grid, z_grid) - penetration
+        states[w, :, 3] = psi
+        states[w, :, 4] = np.interp(y, grid, roll_grid)
+        states[w, :, 7] = amplitude * 2 * math.pi * frequency * np.cos(phase)
+        states[w, :, 9] = -1.5e-3 * 2 * math.pi * frequency * np.sin(phase)
+        track[w, :, 4] = 1.0 / 3000.0  # a gentle left curve
+    return t, states, track
+
+
+def _snapshot(path):
+    """Every dataset's bytes and every attribute, keyed by object name."""
+    out = {}
+    with h5py.File(path, "r") as h5:
+        def visit(name, node):
+            attrs = {k: np.asarray(v).tobytes() for k, v in node.attrs.items()}
+            data = np.asarray(node[()]).tobytes() if isinstance(node, h5py.Dataset) else None
+            out[name] = (data, attrs)
+        h5.visititems(visit)
+        out["/"] = (None, {k: np.asarray(v).tobytes() for k, v in h5.attrs.items()})
+    return out
+
+
+@pytest.fixture(scope="module")
+def motion_file(tmp_path_factory):
+    path = tmp_path_factory.mktemp("wear") / "run.h5"
+    t, states, track = synthetic_motion()
+    write_motion_file(path, t, SPEED, states, track, scenario_text="name: synthetic\n")
+    with h5py.File(path, "a") as h5:  # something else already in the file: must survive
+        h5.create_dataset("metrics/comfort/nmv", data=1.25).attrs["units"] = "1"
+    return path
+
+
+def test_wear_adds_group_and_metrics_and_keeps_everything_else(bogie, motion_file, tmp_path):
+    path = tmp_path / "run.h5"
+    path.write_bytes(motion_file.read_bytes())
+    before = _snapshot(path)
+    code, out, err = bogie("wear", path, "--wheel-profile", WHEEL, "--rail-profile", RAIL,
+                           "--inclination", "none", "--grid", "12", "12")
+    assert code == 0, err
+    assert "wear_ecfa.energy_rms" in out
+    after = _snapshot(path)
+    for name, value in before.items():
+        assert after[name] == value, name  # bitwise unchanged (data and attributes)
+    with h5py.File(path, "r") as h5:
+        group = h5["wear_postprocessor/wheelset_1"]
+        n = h5["time"].shape[0]
+        assert group["normal_force"].shape == (n, 2, 2)
+        assert group["normal_force"].attrs["units"] == "N"
+        normal = group["normal_force"][()]
+        # Pressed 0.08 mm into the rails: every sample has a loaded contact on each wheel, of
+        # the order of a wheel load (Hertz, E* = G/(1-nu) with G = 82 GPa).
+        assert np.all(normal.sum(axis=2) > 5e3) and np.all(normal.sum(axis=2) < 5e5)
+        for name in ("energy_rms", "energy_rms_total", "dissipated_energy", "archard_volume"):
+            metric = h5[f"metrics/wear_ecfa/{name}"]
+            assert np.isfinite(metric[()]) and metric[()] > 0
+            assert metric.attrs["units"] and metric.attrs["method"]
+        assert h5["metrics/comfort/nmv"][()] == 1.25
+    code, out, err = bogie("inspect", path)
+    assert code == 0 and "wear_ecfa" in out
+
+
+def test_failure_leaves_the_file_byte_identical(bogie, motion_file, tmp_path):
+    path = tmp_path / "run.h5"
+    path.write_bytes(motion_file.read_bytes())
+    digest = hashlib.sha256(path.read_bytes()).hexdigest()
+    broken = tmp_path / "broken.prw"
+    broken.write_text("this is not a profile\n")
+    code, out, err = bogie("wear", path, "--wheel-profile", broken, "--rail-profile", RAIL)
+    assert code == 2 and "broken.prw" in err
+    assert hashlib.sha256(path.read_bytes()).hexdigest() == digest
+    code, out, err = bogie("wear", path, "--wheel-profile", WHEEL, "--rail-profile", RAIL,
+                           "--friction", "-1")
+    assert code == 2 and "friction" in err
+    assert hashlib.sha256(path.read_bytes()).hexdigest() == digest
+    assert not list(tmp_path.glob(".run.h5.*"))  # no temporary file left behind
+
+
+def test_missing_profiles_and_bad_file_are_input_errors(bogie, motion_file, tmp_path):
+    path = tmp_path / "run.h5"
+    path.write_bytes(motion_file.read_bytes())
+    code, out, err = bogie("wear", path)
+    assert code == 2 and "--wheel-profile" in err  # the scenario names no profiles
+    code, out, err = bogie("wear", tmp_path / "missing.h5", "--wheel-profile", WHEEL,
+                           "--rail-profile", RAIL)
+    assert code == 2 and "missing.h5" in err
