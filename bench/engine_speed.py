@@ -160,6 +160,15 @@ def main() -> None:
         print(f"RK4 h = {h:.1e} s: {wall:.3f} s wall, real-time factor {duration / wall:7.1f}; "
               f"car body lateral/vertical RMS {acc[:, :, 1].std():.4f}/"
               f"{acc[:, :, 2].std():.4f} m/s^2")
+    solver = SolverConfig(method="dopri5", time_step=1e-3, relative_tolerance=1e-5,
+                          absolute_tolerance=1e-8)
+    run_simulation(model, SPEED, 0.01, solver)
+    t = time.perf_counter()
+    out = run_simulation(model, SPEED, duration, solver, start_distance=0.0)
+    wall = time.perf_counter() - t
+    results["dopri5"] = (wall, out)
+    print(f"DOPRI5 rtol 1e-5 atol 1e-8: {wall:.3f} s wall, real-time factor "
+          f"{duration / wall:7.1f}")
     ref = results[5e-4][1]
     for h, (_, out) in results.items():
         n = min(len(out.time), len(ref.time))
@@ -167,7 +176,8 @@ def main() -> None:
         da = out.carbody_acceleration[:n] - ref.carbody_acceleration[:n]
         ey = np.sqrt(np.mean(dy**2)) / np.sqrt(np.mean(ref.lateral_force[:n] ** 2))
         ea = np.sqrt(np.mean(da**2)) / ref.carbody_acceleration.std()
-        print(f"h = {h:.1e} s vs 5e-4 s: relative RMS difference of wheel lateral forces "
+        label = h if isinstance(h, str) else f"RK4 h = {h:.1e} s"
+        print(f"{label} vs RK4 5e-4 s: relative RMS difference of wheel lateral forces "
               f"{ey:.1e}, of car body accelerations {ea:.1e}")
     # Numpy baseline: same equations, scipy RK45, on the first 2 s, scaled to the full run.
     rhs_np = numpy_rhs_factory(model)
@@ -187,7 +197,8 @@ def main() -> None:
           f"simulated, scaled to the full run {wall_np:.1f} s (real-time factor "
           f"{duration / wall_np:.2f})")
     for h, (wall, _) in results.items():
-        print(f"speed-up of compiled RK4 h = {h:.1e} s over solve_ivp: {wall_np / wall:8.1f}x")
+        label = h if isinstance(h, str) else f"RK4 h = {h:.1e} s"
+        print(f"speed-up of compiled {label} over solve_ivp: {wall_np / wall:8.1f}x")
     peak = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024.0
     print(f"peak resident memory of the process: {peak:.0f} MB")
     if not math.isfinite(err):

@@ -17,11 +17,18 @@ class SolverConfig(StrictModel):
     longitudinal stiffness), as in the thesis, which integrates with a fixed step.
     """
 
-    method: Literal["rk4"] = Field(
-        "rk4", description="Integration method: fixed-step classical Runge-Kutta (rk4)"
+    method: Literal["rk4", "dopri5"] = Field(
+        "rk4", description="Integration method: fixed-step classical Runge-Kutta (rk4, as in "
+        "the thesis) or adaptive Dormand-Prince 5(4) with error control (dopri5; time_step is "
+        "then the first step and steps never exceed 1/output_rate)"
     )
     time_step: float = quantity(5.0e-4, units="s", gt=0, le=0.01,
                                 description="Fixed integration time step")
+    relative_tolerance: float = quantity(1e-6, units="1", gt=0, lt=1,
+                                         description="dopri5 relative error tolerance")
+    absolute_tolerance: float = quantity(
+        1e-9, units="SI", gt=0,
+        description="dopri5 absolute error tolerance on every state (m, rad, m/s, rad/s)")
     output_rate: float = quantity(200.0, units="Hz", gt=0,
                                   description="Sample rate of the stored time histories")
     max_lateral_displacement: float = quantity(

@@ -1081,3 +1081,141 @@ def integrate_batch(
         tstop[d] = t_
         stored[d] = n_
     return times, states, couts, accs, status, tstop, stored
+
+
+# Dormand-Prince 5(4) tableau.
+_A21 = 1.0 / 5.0
+_A31, _A32 = 3.0 / 40.0, 9.0 / 40.0
+_A41, _A42, _A43 = 44.0 / 45.0, -56.0 / 15.0, 32.0 / 9.0
+_A51, _A52, _A53, _A54 = 19372.0 / 6561.0, -25360.0 / 2187.0, 64448.0 / 6561.0, -212.0 / 729.0
+_A61, _A62, _A63 = 9017.0 / 3168.0, -355.0 / 33.0, 46732.0 / 5247.0
+_A64, _A65 = 49.0 / 176.0, -5103.0 / 18656.0
+_B1, _B3, _B4 = 35.0 / 384.0, 500.0 / 1113.0, 125.0 / 192.0
+_B5, _B6 = -2187.0 / 6784.0, 11.0 / 84.0
+_E1, _E3, _E4 = 71.0 / 57600.0, -71.0 / 16695.0, 71.0 / 1920.0
+_E5, _E6, _E7 = -17253.0 / 339200.0, 22.0 / 525.0, -1.0 / 40.0
+
+
+@njit(cache=True)
+def integrate_dopri5(x0, t0, duration, dt_out, h0, rtol, atol, speed, bod, tmap, pmap, minv,
+                     eli, elf, ftab, ftab_n, coi, cof, stoff, bst, eidx, ecoef, etps, etpr,
+                     etpc, etvs, etvr, etvc, ctab, ctg, acc, trk, start, step, ndof, ylimit):
+    """Adaptive Dormand-Prince 5(4) with error control; outputs every ``dt_out`` by cubic
+    Hermite interpolation between accepted steps (contact outputs evaluated at the
+    interpolated state). Steps never exceed ``dt_out``. Returns as :func:`integrate`, plus the
+    number of right-hand-side evaluations.
+    """
+    ns = x0.shape[0]
+    nout = int(round(duration / dt_out)) + 1
+    nc = coi.shape[0]
+    times = np.zeros(nout)
+    states = np.zeros((nout, ns))
+    couts = np.zeros((nout, nc, 2, N_CONTACT_OUT))
+    accs = np.zeros((nout, acc.shape[0], 3))
+    work = np.zeros(work_size(bod.shape[0], ndof, stoff.shape[0]))
+    cdum = np.zeros((nc, 2, N_CONTACT_OUT))
+    cwork = np.zeros((nc, 2, N_CONTACT_OUT))
+    k1 = np.empty(ns)
+    k2 = np.empty(ns)
+    k3 = np.empty(ns)
+    k4 = np.empty(ns)
+    k5 = np.empty(ns)
+    k6 = np.empty(ns)
+    k7 = np.empty(ns)
+    xt = np.empty(ns)
+    xn = np.empty(ns)
+    xo = np.empty(ns)
+    fo = np.empty(ns)
+
+    def f(t, x, out, cout, record):
+        return rhs(t, x, speed, bod, tmap, pmap, minv, eli, elf, ftab, ftab_n, coi, cof, stoff,
+                   bst, eidx, ecoef, etps, etpr, etpc, etvs, etvr, etvc, ctab, ctg, trk, start,
+                   step, ndof, out, cout, record, work)
+
+    x = x0.copy()
+    t = t0
+    tend = t0 + duration
+    h = min(h0, dt_out)
+    nfev = 1
+    f(t, x, k1, cwork, True)
+    _accelerometers(t, x, k1, speed, bod, tmap, acc, trk, start, step, ndof, accs[0])
+    times[0] = t
+    states[0] = x
+    couts[0] = cwork
+    stored = 1
+    status = ST_OK
+    while stored < nout:
+        if t + h > tend:
+            h = tend - t
+        for i in range(ns):
+            xt[i] = x[i] + h * _A21 * k1[i]
+        f(t + 0.2 * h, xt, k2, cdum, False)
+        for i in range(ns):
+            xt[i] = x[i] + h * (_A31 * k1[i] + _A32 * k2[i])
+        f(t + 0.3 * h, xt, k3, cdum, False)
+        for i in range(ns):
+            xt[i] = x[i] + h * (_A41 * k1[i] + _A42 * k2[i] + _A43 * k3[i])
+        f(t + 0.8 * h, xt, k4, cdum, False)
+        for i in range(ns):
+            xt[i] = x[i] + h * (_A51 * k1[i] + _A52 * k2[i] + _A53 * k3[i] + _A54 * k4[i])
+        f(t + 8.0 / 9.0 * h, xt, k5, cdum, False)
+        for i in range(ns):
+            xt[i] = x[i] + h * (_A61 * k1[i] + _A62 * k2[i] + _A63 * k3[i] + _A64 * k4[i]
+                                + _A65 * k5[i])
+        f(t + h, xt, k6, cdum, False)
+        for i in range(ns):
+            xn[i] = x[i] + h * (_B1 * k1[i] + _B3 * k3[i] + _B4 * k4[i] + _B5 * k5[i]
+                                + _B6 * k6[i])
+        ymax = f(t + h, xn, k7, cdum, False)
+        nfev += 6
+        err = 0.0
+        finite = True
+        for i in range(ns):
+            e = h * (_E1 * k1[i] + _E3 * k3[i] + _E4 * k4[i] + _E5 * k5[i] + _E6 * k6[i]
+                     + _E7 * k7[i])
+            sc = atol + rtol * max(abs(x[i]), abs(xn[i]))
+            err += (e / sc) ** 2
+            if not math.isfinite(xn[i]):
+                finite = False
+        err = math.sqrt(err / ns)
+        if not finite or not math.isfinite(err):
+            if h < 1e-9:
+                status = ST_NAN
+                break
+            h *= 0.25
+            continue
+        if err > 1.0:
+            h *= max(0.2, 0.9 * err ** -0.2)
+            if h < 1e-12:
+                status = ST_NAN
+                break
+            continue
+        # Accepted: emit the outputs inside (t, t + h] by cubic Hermite interpolation.
+        tn = t + h
+        while stored < nout and t0 + stored * dt_out <= tn + 1e-12 * dt_out:
+            to = t0 + stored * dt_out
+            th = (to - t) / h
+            for i in range(ns):
+                xo[i] = ((1.0 - th) * x[i] + th * xn[i] + th * (th - 1.0) * (
+                    (1.0 - 2.0 * th) * (xn[i] - x[i]) + (th - 1.0) * h * k1[i]
+                    + th * h * k7[i]))
+            f(to, xo, fo, cwork, True)
+            nfev += 1
+            _accelerometers(to, xo, fo, speed, bod, tmap, acc, trk, start, step, ndof,
+                            accs[stored])
+            times[stored] = to
+            states[stored] = xo
+            couts[stored] = cwork
+            stored += 1
+        for i in range(ns):
+            x[i] = xn[i]
+            k1[i] = k7[i]
+        t = tn
+        if ymax > ylimit:
+            status = ST_LATERAL
+            break
+        fac = 5.0 if err == 0.0 else min(5.0, max(0.2, 0.9 * err ** -0.2))
+        h = min(h * fac, dt_out)
+        if t >= tend - 1e-12 * dt_out:
+            break
+    return times, states, couts, accs, status, t, stored, nfev

@@ -39,6 +39,14 @@ def _solver_values(solver: Any) -> tuple[float, float, float]:
         solver.max_lateral_displacement)
 
 
+def _method(solver: Any) -> tuple[str, float, float]:
+    if solver is None:
+        return "rk4", 1e-6, 1e-9
+    return (str(getattr(solver, "method", "rk4")), float(getattr(solver, "relative_tolerance",
+                                                                 1e-6)),
+            float(getattr(solver, "absolute_tolerance", 1e-9)))
+
+
 def _decimation(h: float, rate: float) -> int:
     ratio = 1.0 / (rate * h)
     decim = int(round(ratio))
@@ -154,7 +162,8 @@ def run_simulation(model: AssembledModel, speed: float, duration: float, solver:
     SimulationOutput
     """
     h, rate, limit = _solver_values(solver)
-    decim = _decimation(h, rate)
+    method, rtol, atol = _method(solver)
+    decim = _decimation(h, rate) if method == "rk4" else 1
     s0 = default_start_distance(model) if start_distance is None else float(start_distance)
     _check(model, speed, duration, s0)
     nsteps = int(round(duration / h))
@@ -164,8 +173,13 @@ def run_simulation(model: AssembledModel, speed: float, duration: float, solver:
         raise InputError(f"initial state must have {model.nstate} values, got {x0.shape}",
                          field="initial_state")
     t0 = s0 / speed
-    times, states, couts, accs, status, tstop, n = kernels.integrate(
-        x0, t0, h, nsteps, decim, float(speed), *_args(model), limit)
+    if method == "dopri5":
+        times, states, couts, accs, status, tstop, n, _nfev = kernels.integrate_dopri5(
+            x0, t0, float(duration), 1.0 / rate, h, rtol, atol, float(speed), *_args(model),
+            limit)
+    else:
+        times, states, couts, accs, status, tstop, n = kernels.integrate(
+            x0, t0, h, nsteps, decim, float(speed), *_args(model), limit)
     reason = _reason(model, int(status), limit)
     if status != 0 and on_divergence == "raise":
         raise SimulationDiverged(reason, float(tstop - t0))

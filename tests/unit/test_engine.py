@@ -168,3 +168,25 @@ def test_elastic_wheelset_quasi_static_wheel_load_from_vertical_level(frame, exp
     dq = out.vertical_force[at_crest, 0, 0] - 109.1e3 / 2
     # Inertia adds m (2 pi f)^2 x 1 mm = 0.7 N; 2 % of the spring force (or 30 N absolute).
     assert dq == pytest.approx(expected_per_wheel, rel=0.02, abs=30.0)
+
+
+def test_dopri5_agrees_with_rk4_and_with_the_analytic_linear_solution():
+    """Adaptive Dormand-Prince on the restrained wheelset (linear): against the exact solution
+    exp(A t) x0 of its state matrix (REFERENCES 2.2 model) and against RK4."""
+    from scipy.linalg import expm
+
+    from bogie_cli.engine.stability import state_matrix
+
+    model = assemble(restrained_wheelset())
+    x0 = np.zeros(model.nstate)
+    x0[0] = 1e-3
+    speed = 30.0
+    dopri = run_simulation(model, speed, 2.0, SolverConfig(method="dopri5", time_step=1e-3),
+                           start_distance=0.0, initial_state=x0)
+    rk4 = run_simulation(model, speed, 2.0, start_distance=0.0, initial_state=x0)
+    a = state_matrix(model, speed)
+    exact = np.array([expm(a * t) @ x0 for t in dopri.time[::40]])
+    # rtol 1e-6 / atol 1e-9 [m]: errors of a few 1e-9 m on a 1e-3 m motion.
+    np.testing.assert_allclose(dopri.displacement[::40], exact[:, :2], atol=2e-8)
+    np.testing.assert_allclose(rk4.displacement[::40], exact[:, :2], atol=2e-8)
+    assert dopri.time.shape == rk4.time.shape
