@@ -119,7 +119,7 @@ def numpy_rhs_factory(model):
             fxr, fyr, mzr = fxr * er, fyr * er, mzr * er
             yyl = fyl + ffl - np.where(grav, nl * np.sin(dl), 0.0)
             yyr = fyr + ffr + np.where(grav, nr * np.sin(dr), 0.0)
-            mlat = r0 * (yyl + yyr) * 0.5 / bb
+            mlat = (rl * yyl + rr * yyr) / (2 * bb)
             nl, nr = (ql0 - mlat) / np.cos(dl), (qr0 + mlat) / np.cos(dr)
         ql, qr = nl * np.cos(dl), nr * np.cos(dr)
         for sign, fx, yy, qq, rad in ((1, fxl, yyl, ql, rl), (-1, fxr, yyr, qr, rr)):
