@@ -173,6 +173,7 @@ def _contact_forces_nb(records, states, track, speed, nominal_radius, stored_nor
     """
     n = records.shape[0]
     point = np.empty(3)
+    wheel_point = np.empty(3)
     normal = np.empty(3)
     centre = np.empty(3)
     velocity = np.empty(3)
@@ -214,7 +215,12 @@ def _contact_forces_nb(records, states, track, speed, nominal_radius, stored_nor
                 velocity[1] = states[t, 7]
                 velocity[2] = states[t, 8]
                 spin_rate = speed / nominal_radius + states[t, 11]
-                xi, eta, phi = creepages_nb(point, normal, centre, velocity, states[t, 3],
+                # Velocity of the wheel's material point: the wheel surface point, which lies
+                # the penetration below the rail point along the normal (Eq. 22-23); using the
+                # rail point would add a spurious longitudinal creepage penetration / r0.
+                for i in range(3):
+                    wheel_point[i] = point[i] - rec[4] * normal[i]
+                xi, eta, phi = creepages_nb(wheel_point, normal, centre, velocity, states[t, 3],
                                             states[t, 4], states[t, 9], states[t, 10],
                                             spin_rate, speed, track[t, 4])
                 fx, fy, mz = fastsim_forces_nb(a, b, force, friction, xi, eta, phi,

@@ -1,0 +1,105 @@
+"""Wear pipeline (thesis Fig. 6): search -> Hertz -> creepage -> FASTSIM -> Eq. 14, checked on a
+cylinder-on-crown wheelset where every step has a closed form."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from bogie_cli.contact import ecfa
+from bogie_cli.contact.hertz import hertz_contact
+from bogie_cli.contact.kalker import creep_coefficients
+from bogie_cli.contact.wear_pipeline import WearSettings, run_wear_pipeline
+from bogie_cli.errors import InputError
+from bogie_cli.io.wear_results import wear_metrics_from_arrays
+
+R0 = 0.46
+CROWN = 0.3
+V = 30.0
+G = 82.0e9
+NU = 0.28
+
+
+def _setup():
+    s = np.linspace(-0.07, 0.07, 141)
+    wheel = ecfa.ProfileSpline.from_points(s, np.full_like(s, R0))
+    u = np.linspace(-0.03, 0.03, 601)
+    rail = ecfa.ProfileSpline.from_points(u, np.sqrt(CROWN**2 - u**2) - CROWN)
+    return wheel, rail, ecfa.TrackGeometry(0.75, 0.75, -R0, 0.0, R0)
+
+
+def _run(lateral_velocity, penetration=1.0e-4, n=50, speed=V):
+    wheel, rail, track = _setup()
+    t = np.arange(n) * 1.0e-3
+    states = np.zeros((1, n, 12))
+    states[0, :, 2] = -penetration
+    states[0, :, 7] = lateral_velocity
+    result = run_wear_pipeline(t, speed, states, np.zeros((1, n, 6)), wheel, rail, track,
+                               WearSettings(shear_modulus=G, poisson_ratio=NU, grid=(40, 40)))
+    return t, result
+
+
+def test_normal_force_is_hertz_of_the_penetration():
+    # Cylinder r0 on a crown of radius R pressed delta = 0.1 mm: curvatures A = 1/r0,
+    # B = 1/R (cylinder straight laterally). The force N must be the one whose Hertz approach
+    # is delta (contact.hertz, E* = G/(1-nu) for identical steels): 1e-9 relative (the
+    # approach law is N = K delta^1.5 with K from the same module).
+    t, result = _run(0.0)
+    a = {k: v[0][:, 0] for k, v in result.arrays.items() if v[0].ndim == 4}
+    normal = a["normal_force"]
+    assert np.all(a["in_contact"][:, :, 0])
+    n_force = normal[0, 0, 0]
+    approach = hertz_contact(1.0 / R0, 1.0 / CROWN, n_force, G / (1.0 - NU))[2]
+    assert approach == pytest.approx(1.0e-4, rel=1e-9)
+    np.testing.assert_allclose(normal[:, :, 0], n_force, rtol=1e-12)  # both wheels, all t
+    assert np.all(normal[:, :, 1] == 0.0)  # convex pair: a single contact per wheel
+
+
+def test_small_lateral_creepage_gives_kalker_linear_force():
+    # nu_eta = y'/V = 1e-5 (no yaw), far below saturation (mu N / f22 ~ 1e-3): FASTSIM's
+    # flexibility is chosen so that its small-creepage force equals Kalker's linear theory,
+    # F_eta = -f22 nu_eta with f22 = G a b C22 (contact.kalker). Tolerance 2 % for the 40 x 40
+    # discretisation. Dissipation (Eq. 14) = -F nu = f22 nu^2 > 0.
+    nu = 1.0e-5
+    t, result = _run(nu * V)
+    a = {k: v[0][:, 0] for k, v in result.arrays.items() if v[0].ndim == 4}
+    eta = a["creepage_lateral"][:, :, 0]
+    np.testing.assert_allclose(eta, nu, rtol=1e-9)  # thesis Eq. 15: (y'/V) exactly here
+    np.testing.assert_allclose(a["creepage_longitudinal"][:, :, 0], 0.0, atol=1e-12)
+    np.testing.assert_allclose(a["creepage_spin"][:, :, 0], 0.0, atol=1e-12)
+    semi_a = a["semi_axis_x"][0, 0, 0]
+    semi_b = a["semi_axis_y"][0, 0, 0]
+    f11, f22, f23 = creep_coefficients(semi_a, semi_b, G, NU)
+    fy = a["creep_force_lateral"][:, :, 0]
+    np.testing.assert_allclose(fy, -f22 * nu, rtol=0.02)
+    np.testing.assert_allclose(a["energy_dissipation"][:, :, 0], f22 * nu**2, rtol=0.02)
+    metrics = wear_metrics_from_arrays(t, V, result.arrays, WearSettings())
+    # Gamma_w (Eq. 16) of a constant wear number is that number; per wheel, max over wheels.
+    assert metrics["energy_rms"][0] == pytest.approx(f22 * nu**2, rel=0.02)
+    assert metrics["energy_rms_total"][0] == pytest.approx(2 * f22 * nu**2, rel=0.02)
+
+
+def test_large_lateral_creepage_saturates_at_coulomb():
+    # nu_eta = 0.05 saturates the contact fully: |F| = mu N (Coulomb bound of FASTSIM), to
+    # 1 % (the parabolic bound integrates to N exactly in the limit).
+    t, result = _run(0.05 * V)
+    a = {k: v[0][:, 0] for k, v in result.arrays.items() if v[0].ndim == 4}
+    fy = a["creep_force_lateral"][:, :, 0]
+    n_force = a["normal_force"][:, :, 0]
+    np.testing.assert_allclose(np.abs(fy), 0.3 * n_force, rtol=0.01)
+
+
+def test_bad_arrays_are_input_errors():
+    wheel, rail, track = _setup()
+    with pytest.raises(InputError, match="states"):
+        run_wear_pipeline(np.arange(3.0), V, np.zeros((1, 3, 5)), np.zeros((1, 3, 6)), wheel,
+                          rail, track)
+    with pytest.raises(InputError, match="time"):
+        run_wear_pipeline(np.zeros(3), V, np.zeros((1, 3, 12)), np.zeros((1, 3, 6)), wheel,
+                          rail, track)
+    with pytest.raises(InputError, match="speed"):
+        run_wear_pipeline(np.arange(3.0), -1.0, np.zeros((1, 3, 12)), np.zeros((1, 3, 6)),
+                          wheel, rail, track)
+    with pytest.raises(InputError, match="grid"):
+        run_wear_pipeline(np.arange(3.0), V, np.zeros((1, 3, 12)), np.zeros((1, 3, 6)), wheel,
+                          rail, track, WearSettings(grid=(1, 500)))
