@@ -290,3 +290,50 @@ def equilibrium(model: AssembledModel, speed: float, distance: float,
     sol = root(residual, q0, method="lm", options={"xtol": 1e-14, "ftol": 1e-16,
                                                    "maxiter": 20000})
     return sol.x
+
+
+def body_motion(model: AssembledModel, output: SimulationOutput, body: str
+                ) -> tuple[np.ndarray, np.ndarray]:
+    """All six coordinates of a body at the output samples, dependent ones included.
+
+    Model A wheelsets, for instance, have only lateral and yaw DOFs; their roll (thesis Eq. 1
+    plus cross level) and vertical displacement (vertical level) follow from the kinematic map
+    and the track, which this function evaluates like the kernel does.
+
+    Parameters
+    ----------
+    model : AssembledModel
+        The model that produced ``output``.
+    output : SimulationOutput
+        The run.
+    body : str
+        Body name, e.g. ``"wheelset_0"``, ``"carbody"``.
+
+    Returns
+    -------
+    displacement, velocity : ndarray (n, 6)
+        (x, y, z, roll, pitch, yaw) relative to the track frame at the body's station [m, rad]
+        and their rates [m/s, rad/s].
+    """
+    from bogie_cli.vehicle.codes import TR_DERIV_SHIFT
+
+    topo = model.topology
+    if body not in topo.body_names:
+        raise InputError(f"unknown body {body!r}; the model has {', '.join(topo.body_names)}",
+                         field="body")
+    b = topo.body_names.index(body)
+    n = output.time.size
+    disp = np.zeros((n, 6))
+    vel = np.zeros((n, 6))
+    for fi, j, ck, _cf in model.arrays["tmap"]:
+        if int(fi) // 6 == b:
+            disp[:, int(fi) % 6] += ck * output.displacement[:, int(j)]
+            vel[:, int(fi) % 6] += ck * output.velocity[:, int(j)]
+    s = output.distance + model.body_offsets[b]
+    grid = model.track_start + model.track_step * np.arange(model.trk.shape[1])
+    for fi, row, coef in model.arrays["pmap"]:
+        if int(fi) // 6 == b:
+            disp[:, int(fi) % 6] += coef * np.interp(s, grid, model.trk[int(row)])
+            vel[:, int(fi) % 6] += coef * output.speed * np.interp(
+                s, grid, model.trk[int(row) + TR_DERIV_SHIFT])
+    return disp, vel
