@@ -172,7 +172,8 @@ class ContactSearchSettings:
         Vertical gap below which a probe minimum seeds Newton (about three times the normal
         gap on a 70 deg flange) [m].
     min_lateral_curvature : float
-        Floor of the lateral Hertz curvature sum B for nearly conformal contact [1/m].
+        Floor of the lateral Hertz gap coefficient B (half the curvature sum) for nearly
+        conformal contact [1/m].
     """
 
     tolerance: float = 1.0e-11
@@ -773,8 +774,9 @@ rail_knots, rail_coef
         wheel_lateral, contact_angle, curvature_x, curvature_y, rail_lateral, valid]`` with the
         point on the rail surface [m], the unit outward rail normal, ``g(s1w)`` [m], the
         wheel-frame lateral position ``L + s1w`` [m], the contact angle [rad] (positive when
-        the normal leans towards the track centre), the curvature sums A, B [1/m] and the rail
-        profile coordinate [m].
+        the normal leans towards the track centre), the Hertz gap coefficients A, B (gap
+        ``A x^2 + B y^2``, half the curvature sums, as in :mod:`contact.hertz`) [1/m] and the
+        rail profile coordinate [m].
     """
     r = np.empty(4)
     jac = np.empty((4, 4))
@@ -802,13 +804,20 @@ rail_knots, rail_coef
     record[11] = g
     record[12] = wheel_offset + s[2]
     record[13] = math.atan2(-ny, nz)
-    # Curvature sums (Hertz): rolling direction, wheel circle seen along the normal (Meusnier:
-    # cos(delta)/r), straight rail; lateral direction, convex profile curvatures of both bodies.
-    cos_contact = abs(nz)
-    curvature_x = cos_contact / g
+    # Hertz gap coefficients A, B of the gap A x^2 + B y^2 (contact.hertz), i.e. half the
+    # curvature sums: rolling direction, wheel circle seen along the normal (Meusnier:
+    # cos(angle between the normal and the wheel's radial direction)/r; the wheel frame's
+    # angle, so roll does not enter), straight rail; lateral direction, convex profile
+    # curvatures of both bodies.
+    sb = math.sin(s[3])
+    cb = math.cos(s[3])
+    radial_y = rot[1, 0] * sb - rot[1, 2] * cb
+    radial_z = rot[2, 0] * sb - rot[2, 2] * cb
+    cos_contact = abs(radial_y * ny + radial_z * nz)
+    curvature_x = 0.5 * cos_contact / g
     kappa_rail = -fpp / (1.0 + fp * fp) ** 1.5
     kappa_wheel = -gpp / (1.0 + gp * gp) ** 1.5
-    curvature_y = kappa_rail + kappa_wheel
+    curvature_y = 0.5 * (kappa_rail + kappa_wheel)
     if curvature_y < min_lateral_curvature:
         curvature_y = min_lateral_curvature
     record[14] = curvature_x

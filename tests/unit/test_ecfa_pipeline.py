@@ -40,8 +40,9 @@ def _run(lateral_velocity, penetration=1.0e-4, n=50, speed=V):
 
 
 def test_normal_force_is_hertz_of_the_penetration():
-    # Cylinder r0 on a crown of radius R pressed delta = 0.1 mm: curvatures A = 1/r0,
-    # B = 1/R (cylinder straight laterally). The force N must be the one whose Hertz approach
+    # Cylinder r0 on a crown of radius R pressed delta = 0.1 mm: gap A x^2 + B y^2 with
+    # A = 1/(2 r0), B = 1/(2 R) (cylinder straight laterally; Johnson 1985, Sect. 4.2). The
+    # force N must be the one whose Hertz approach
     # is delta (contact.hertz, E* = G/(1-nu) for identical steels): 1e-9 relative (the
     # approach law is N = K delta^1.5 with K from the same module).
     t, result = _run(0.0)
@@ -49,7 +50,7 @@ def test_normal_force_is_hertz_of_the_penetration():
     normal = a["normal_force"]
     assert np.all(a["in_contact"][:, :, 0])
     n_force = normal[0, 0, 0]
-    approach = hertz_contact(1.0 / R0, 1.0 / CROWN, n_force, G / (1.0 - NU))[2]
+    approach = hertz_contact(0.5 / R0, 0.5 / CROWN, n_force, G / (1.0 - NU))[2]
     assert approach == pytest.approx(1.0e-4, rel=1e-9)
     np.testing.assert_allclose(normal[:, :, 0], n_force, rtol=1e-12)  # both wheels, all t
     assert np.all(normal[:, :, 1] == 0.0)  # convex pair: a single contact per wheel

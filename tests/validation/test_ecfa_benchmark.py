@@ -82,7 +82,8 @@ def test_agrees_with_2d_contact_table_at_zero_yaw(profiles, setup):
     # must agree. Tolerances: wheel and rail contact coordinates 0.02 mm (the table's sampling
     # step) - observed <= 0.001 mm; rolling radius 1e-6 m and contact angle 1e-3 rad (on the
     # flange the radius changes 2.7 mm per mm, so a 0.02 mm coordinate error would give
-    # 5e-5 m; observed <= 3.1e-7 m); rigid vertical position and roll 1e-6 m / 1e-6 rad.
+    # 5e-5 m; observed <= 3.1e-7 m); rigid vertical position and roll 1e-6 m / 1e-6 rad; Hertz
+    # gap coefficients as commented below.
     ys = np.arange(0.0, 10.01, 0.5) * 1.0e-3
     table_geometry = contact_geometry(*profiles, gauge=1.435, back_to_back=1.360,
                                       wheel_radius=0.460, inclination=0.0,
@@ -99,6 +100,10 @@ def test_agrees_with_2d_contact_table_at_zero_yaw(profiles, setup):
                                             abs=2e-5)
             assert rec[11] == pytest.approx(table.rolling_radius[i, side], abs=1e-6)
             assert rec[13] == pytest.approx(table.contact_angle[i, side], abs=1e-3)
+            # Hertz gap coefficients at the contact (same convention, gap A x^2 + B y^2):
+            # A to 1e-3 relative; B, which changes fast near the R13 gauge corner, to 1 %.
+            assert rec[14] == pytest.approx(table.curvature_longitudinal[i, side], rel=1e-3)
+            assert rec[15] == pytest.approx(table.curvature_lateral[i, side], rel=1e-2)
 
 
 def test_symmetric_sweep_gives_mirror_results(setup):
