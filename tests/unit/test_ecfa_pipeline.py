@@ -104,3 +104,23 @@ def test_bad_arrays_are_input_errors():
     with pytest.raises(InputError, match="grid"):
         run_wear_pipeline(np.arange(3.0), V, np.zeros((1, 3, 12)), np.zeros((1, 3, 6)), wheel,
                           rail, track, WearSettings(grid=(1, 500)))
+
+
+def test_stored_normal_force_replaces_hertz():
+    # Thesis Sect. 3.3.4: the normal force "can either be obtained using the SIMPACK output, or
+    # using the Hertzian contact theory". With stored wheel forces, a single contact carries the
+    # stored force exactly, and the Hertz ellipse is that of this force (a ~ N^(1/3)).
+    wheel, rail, track = _setup()
+    n = 20
+    t = np.arange(n) * 1.0e-3
+    states = np.zeros((1, n, 12))
+    states[0, :, 2] = -1.0e-4
+    stored = np.full((1, n, 2), 50.0e3)
+    result = run_wear_pipeline(t, V, states, np.zeros((1, n, 6)), wheel, rail, track,
+                               WearSettings(shear_modulus=G, poisson_ratio=NU),
+                               stored_normal_force=stored)
+    normal = result.arrays["normal_force"][0][:, 0, :, 0]
+    np.testing.assert_allclose(normal, 50.0e3, rtol=1e-12)
+    a_semi = result.arrays["semi_axis_x"][0][0, 0, 0, 0]
+    expected = hertz_contact(0.5 / R0, 0.5 / CROWN, 50.0e3, G / (1.0 - NU))[0]
+    assert a_semi == pytest.approx(expected, rel=1e-9)
