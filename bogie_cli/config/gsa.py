@@ -191,6 +191,13 @@ class MdrmMethod(StrictModel):
         None, description="Cut value per input path when cut_point is 'given' [SI]")
     warn_ratio: float = Field(0.05, gt=0, description="Warn when |h(c)| is below this fraction of "
                               "the largest spread max-min of a cut function [1]")
+    validation_runs: int = Field(0, ge=0, le=100000, description="Extra runs at random points "
+                                 "(seeded) comparing the model with the multiplicative surrogate; "
+                                 "0 = none [1]")
+    validation_seed: int = Field(0, description="Seed of the validation points [1]")
+    validation_r2_warning: float = Field(0.8, gt=0, le=1, description="Warn when the surrogate "
+                                         "explains less than this share of the variance at the "
+                                         "validation points (R^2) [1]")
 
 
 class SobolMethod(StrictModel):

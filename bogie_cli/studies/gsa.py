@@ -301,7 +301,8 @@ def analyze_design(study: GsaStudy, design: GsaDesign, values: np.ndarray,
     for column, label in enumerate(labels):
         y = flat[:, column]
         if isinstance(study.method, MdrmMethod):
-            result = mdrm.mdrm_indices(y, design.mdrm_design, study.method.warn_ratio, names)
+            result = mdrm.mdrm_indices(y, design.mdrm_design, study.method.warn_ratio, names,
+                                       study.method.validation_r2_warning)
         elif isinstance(study.method, SobolMethod):
             result = sobol.sobol_indices(y, study.inputs, study.method)
         else:

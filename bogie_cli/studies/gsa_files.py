@@ -491,6 +491,9 @@ def write_analysis(output: str | Path, runs: Plan, design, results: dict) -> Non
             "cut_values": ("SI", "cut functions h(x_il, c_-i) (inputs, points)"),
             "cut_mean": ("SI", "rho_i = E[h_i(X_i)]"),
             "cut_second_moment": ("SI^2", "theta_i = E[h_i(X_i)^2]"),
+            "surrogate_r2": ("1", "share of variance at the validation runs that the M-DRM "
+                             "product surrogate explains (R^2)"),
+            "validation_variance": ("SI^2", "sample variance of the validation runs"),
             "mu_star": ("SI", "Morris mu* per unit probability"),
             "mu": ("SI", "Morris mu per unit probability"),
             "sigma": ("SI", "Morris sigma per unit probability"),

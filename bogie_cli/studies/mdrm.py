@@ -188,6 +188,10 @@ class MdrmDesign:
         Probability weights w_{i,l} [1].
     node_row : ndarray of int, shape (n, L)
         Run index holding h(x_{i,l}, c_{-i}); 0 where the node is the cut value (reused).
+    reused : int
+        Number of nodes that reuse the centre run [1].
+    validation_start : int or None
+        First row of the random validation runs (they follow the cut runs), None if none.
     """
 
     inputs: np.ndarray
@@ -196,6 +200,7 @@ class MdrmDesign:
     weights: np.ndarray
     node_row: np.ndarray
     reused: int = field(default=0)
+    validation_start: int | None = field(default=None)
 
     @property
     def runs(self) -> int:
@@ -247,11 +252,59 @@ def mdrm_design(inputs: Sequence[GsaInput], method: MdrmMethod) -> MdrmDesign:
             row[i] = nodes[i, l]
             node_row[i, l] = len(rows)
             rows.append(row)
-    return MdrmDesign(np.array(rows), centre, nodes, weights, node_row, reused)
+    table = np.array(rows)
+    start = None
+    if method.validation_runs > 0:
+        # Random points from the input distributions (seeded) to check the product surrogate.
+        rng = np.random.default_rng(method.validation_seed)
+        unit = rng.random((method.validation_runs, count))
+        extra = np.column_stack([distribution_ppf(item.distribution, unit[:, i])
+                                 for i, item in enumerate(inputs)])
+        start = table.shape[0]
+        table = np.vstack([table, extra])
+    return MdrmDesign(table, centre, nodes, weights, node_row, reused, start)
+
+
+def surrogate_values(design: MdrmDesign, values: np.ndarray, points: np.ndarray) -> np.ndarray:
+    """The M-DRM product surrogate h(c)^(1-n) prod_i h_i(x_i) at arbitrary points.
+
+    Each cut function is the polynomial of degree L-1 through its L Gauss nodes (exact where
+    M-DRM's quadrature is exact).
+
+    Parameters
+    ----------
+    design : MdrmDesign
+        The design.
+    values : ndarray, shape (runs,)
+        Model output of the design's runs [unit of the output].
+    points : ndarray, shape (k, n)
+        Where to evaluate the surrogate [SI].
+
+    Returns
+    -------
+    ndarray, shape (k,)
+        Surrogate values [unit of the output].
+    """
+    y = np.asarray(values, dtype=float)
+    centre = float(y[0])
+    cuts = y[design.node_row]
+    points = np.atleast_2d(np.asarray(points, dtype=float))
+    prediction = np.full(points.shape[0], centre)
+    if centre == 0.0:
+        return np.full(points.shape[0], np.nan)
+    for i in range(design.nodes.shape[0]):
+        nodes = design.nodes[i]
+        scale = float(np.ptp(nodes)) or 1.0
+        local = (nodes - design.cut_point[i]) / scale
+        coefficients = np.polynomial.polynomial.polyfit(local, cuts[i], len(nodes) - 1)
+        at = (points[:, i] - design.cut_point[i]) / scale
+        prediction *= np.polynomial.polynomial.polyval(at, coefficients) / centre
+    return prediction
 
 
 def mdrm_indices(
-    values: np.ndarray, design: MdrmDesign, warn_ratio: float = 0.05, names: Sequence[str] = ()
+    values: np.ndarray, design: MdrmDesign, warn_ratio: float = 0.05, names: Sequence[str] = (),
+    r2_warning: float = 0.8,
 ) -> dict:
     """Mean, variance, first-order and total indices of one output from its M-DRM runs.
 
@@ -266,13 +319,17 @@ def mdrm_indices(
         function [1].
     names : sequence of str
         Input names, for the warning texts.
+    r2_warning : float
+        Warn when the surrogate explains less than this share of the variance of the validation
+        runs (only when the design has validation runs) [1].
 
     Returns
     -------
     dict
         ``mean`` [unit], ``variance`` [unit^2], ``first_order`` (n,) [1], ``total_order`` (n,) [1],
         ``centre_value`` [unit], ``cut_values`` (n, L) [unit], ``cut_mean`` rho (n,) [unit],
-        ``cut_second_moment`` theta (n,) [unit^2], ``warnings`` (list of str).
+        ``cut_second_moment`` theta (n,) [unit^2], ``warnings`` (list of str); with validation
+        runs also ``surrogate_r2`` [1] and ``validation_variance`` (sample variance) [unit^2].
     """
     y = np.asarray(values, dtype=float)
     names = list(names) or [f"x{i + 1}" for i in range(design.nodes.shape[0])]
@@ -314,7 +371,22 @@ def mdrm_indices(
     if excess == 0.0:
         first = np.zeros_like(rho)
         total = np.zeros_like(rho)
+    extra: dict = {}
+    if design.validation_start is not None:
+        sample = y[design.validation_start:]
+        predicted = surrogate_values(design, y, design.inputs[design.validation_start:])
+        spread = float(np.sum((sample - np.mean(sample)) ** 2))
+        r2 = 1.0 - float(np.sum((sample - predicted) ** 2)) / spread if spread > 0 else 1.0
+        extra = {"surrogate_r2": r2, "validation_variance": float(np.var(sample, ddof=1))
+                 if sample.size > 1 else float("nan")}
+        if not np.isfinite(r2) or r2 < r2_warning:
+            warnings.append(
+                f"the product surrogate explains only R^2 = {r2:.3f} of the output variance at "
+                f"{sample.size} random validation points: interactions (or a regime change) "
+                "that the cut lines do not see; check with method sobol"
+            )
     return {
+        **extra,
         "mean": mean,
         "variance": variance,
         "first_order": first,

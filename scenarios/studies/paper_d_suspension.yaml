@@ -37,4 +37,5 @@ outputs:
   - comfort.rms_lateral
   - safety.track_shift_force
   - safety.derailment_quotient
-method: {name: mdrm, points: 5, cut_point: mean}
+# 24 seeded random runs check the product surrogate (R^2 warning when interactions dominate).
+method: {name: mdrm, points: 5, cut_point: mean, validation_runs: 24}

@@ -88,7 +88,10 @@ def test_paper_d_ci_study_runs_end_to_end(tmp_path):
 def test_paper_d_paths_exist_in_schema(tmp_path, name):
     info = write_plan(STUDIES / name, tmp_path / "plan.h5")  # validates every input path
     assert info["method"] == "mdrm"
-    assert info["runs"] == 1 + len(info["inputs"]) * (5 - 1 if "ci" not in name else 3 - 1)
+    if "ci" in name:
+        assert info["runs"] == 1 + len(info["inputs"]) * (3 - 1)
+    else:
+        assert info["runs"] == 1 + len(info["inputs"]) * (5 - 1) + 24  # + validation runs
 
 
 def test_plan_rejects_unknown_parameter_path(tmp_path):

@@ -137,3 +137,26 @@ def test_invalid_studies_raise_input_error(data, field_part):
         validate_model(GsaStudy, document, file="study.yaml")
     assert "study.yaml" in str(caught.value)
     assert field_part in str(caught.value)
+
+
+def test_validation_runs_flag_interactions_the_cut_lines_miss():
+    # Ishigami + 10 cut at 0: M-DRM misses the x1-x3 interaction without any other warning
+    # (REFERENCES "checked numerically"); the random validation runs must expose it, while the
+    # Sudret product (exactly multiplicative) is reproduced by the surrogate to rounding.
+    pi = math.pi
+    method = {"name": "mdrm", "points": 5, "validation_runs": 50, "validation_seed": 3}
+    ishigami = _study({f"x{i}": f"uniform({-pi}, {pi})" for i in range(3)}, method,
+                      problem={"name": "ishigami", "shift": 10.0})
+    design = mdrm.mdrm_design(ishigami.inputs, ishigami.method)
+    assert design.runs == 1 + 3 * 4 + 50 and design.validation_start == 13
+    result = mdrm.mdrm_indices(tf.ishigami(design.inputs, shift=10.0), design)
+    assert result["surrogate_r2"] < 0.8
+    assert any("surrogate explains only" in text for text in result["warnings"])
+    sudret = _study({f"x{i}": "uniform(0, 1)" for i in range(3)}, method)
+    design = mdrm.mdrm_design(sudret.inputs, sudret.method)
+    result = mdrm.mdrm_indices(tf.sudret_product(design.inputs), design)
+    # Degree-4 polynomial through 5 nodes reproduces each quadratic factor exactly.
+    assert result["surrogate_r2"] == pytest.approx(1.0, abs=1e-10)
+    assert result["warnings"] == []
+    # Validation rows never change the indices themselves (they are not cut runs).
+    np.testing.assert_allclose(result["first_order"], [25 / 91] * 3, atol=1e-12)

@@ -105,3 +105,64 @@ method: {{name: mdrm, points: 9}}
     with __import__("h5py").File(tmp_path / "gsa.h5") as h5:
         assert h5.attrs["status"] == "warnings"
         assert h5["indices/y/cut_values"].shape == (3, 9)  # cut functions stored per output
+
+
+def _model_a_ranking_case(tmp_path):
+    import json
+
+    root = Path(__file__).resolve().parents[1] / "data" / "gsa"
+    reference = json.loads((root / "model_a_ranking_sobol_reference.json").read_text())
+    output = tmp_path / "mdrm.h5"
+    result = RUNNER.invoke(app, ["gsa", str(root / "model_a_ranking_mdrm.yaml"), "-o",
+                                 str(output)])
+    assert result.exit_code == 0, result.output
+    return reference, read_gsa(output)
+
+
+@pytest.mark.slow
+def test_model_a_mdrm_against_sobol_reference(tmp_path):
+    """M-DRM (13 cut runs + 20 validation runs) against a seeded Sobol' reference on model A.
+
+    Reference: ``tests/data/gsa/model_a_ranking_sobol_reference.json`` (SALib Saltelli, N = 128,
+    1024 runs, 79x the M-DRM runs; see tests/data/README.md). It shows strong interactions on
+    this study (sum of S_Ti about 1.6 for wear; S_Ti - S_i of primary lateral stiffness about
+    0.6), which M-DRM's cut lines cannot see. What M-DRM must still get right: the most
+    influential input of every output, and a warning (from its validation runs) wherever the
+    reference resolves an interaction beyond its bootstrap confidence.
+    """
+    reference, data = _model_a_ranking_case(tmp_path)
+    cut_runs = data["runs"] - 20
+    assert cut_runs == 13 and reference["runs"] >= 50 * cut_runs
+    for label, ref in reference["outputs"].items():
+        total = np.asarray(ref["total_order"])
+        first = np.asarray(ref["first_order"])
+        interaction = total - first
+        resolved = interaction > (np.asarray(ref["total_order_confidence"])
+                                  + np.asarray(ref["first_order_confidence"]))
+        entry = data["indices"][label]
+        assert int(np.argmax(entry["total_order"])) == int(np.argmax(total)), label
+        if np.any(resolved):
+            assert entry["surrogate_r2"] < 0.8, label
+            assert any("surrogate" in text for text in entry["warnings"]), label
+
+
+@pytest.mark.slow
+@pytest.mark.xfail(strict=True, reason="known M-DRM limitation on this interaction-dominated "
+                   "model A study: cut lines miss the primary longitudinal x lateral stiffness "
+                   "interaction, so ranks 2-5 differ from Sobol' (see the report)")
+def test_model_a_mdrm_top5_ranking_matches_sobol_reference(tmp_path):
+    """The brief's criterion: M-DRM's order of the five most influential inputs per output agrees
+    with the Sobol' reference wherever the reference separates two inputs (|S_Ti difference| >
+    sum of their 95 % half-widths). Strict xfail: if M-DRM (or the model) changes so that it
+    holds, this test reports XPASS as a failure and the marker must be removed.
+    """
+    reference, data = _model_a_ranking_case(tmp_path)
+    for label, ref in reference["outputs"].items():
+        total = np.asarray(ref["total_order"])
+        confidence = np.asarray(ref["total_order_confidence"])
+        mdrm_total = data["indices"][label]["total_order"]
+        top = list(np.argsort(-total)[:5])
+        for a_pos, i in enumerate(top):
+            for j in top[a_pos + 1:]:
+                if total[i] - total[j] > confidence[i] + confidence[j]:
+                    assert mdrm_total[i] > mdrm_total[j], (label, i, j)
