@@ -51,7 +51,8 @@ def test_normal_force_is_hertz_of_the_penetration():
     assert np.all(a["in_contact"][:, :, 0])
     n_force = normal[0, 0, 0]
     approach = hertz_contact(0.5 / R0, 0.5 / CROWN, n_force, G / (1.0 - NU))[2]
-    assert approach == pytest.approx(1.0e-4, rel=1e-9)
+    # (numba Hertz kernel in the pipeline vs scipy reference: ~1e-8 apart; tolerance 1e-7)
+    assert approach == pytest.approx(1.0e-4, rel=1e-7)
     np.testing.assert_allclose(normal[:, :, 0], n_force, rtol=1e-12)  # both wheels, all t
     assert np.all(normal[:, :, 1] == 0.0)  # convex pair: a single contact per wheel
 
@@ -123,4 +124,6 @@ def test_stored_normal_force_replaces_hertz():
     np.testing.assert_allclose(normal, 50.0e3, rtol=1e-12)
     a_semi = result.arrays["semi_axis_x"][0][0, 0, 0, 0]
     expected = hertz_contact(0.5 / R0, 0.5 / CROWN, 50.0e3, G / (1.0 - NU))[0]
-    assert a_semi == pytest.approx(expected, rel=1e-9)
+    # The pipeline uses the numba kernel (AGM elliptic integrals, bisection to 1e-13 on the
+    # axis ratio); the reference is the scipy version: they agree to ~1e-8, tolerance 1e-7.
+    assert a_semi == pytest.approx(float(expected), rel=1e-7)
