@@ -309,7 +309,11 @@ def run_wear_pipeline(
     newton = 0
     nx, ny = (int(v) for v in settings.grid)
     for w in range(n_ws):
-        poses = np.ascontiguousarray(states[w][:, :6])
+        poses = np.array(states[w][:, :6])
+        # Wheels are surfaces of revolution: the contact geometry does not depend on the pitch
+        # angle (it only shifts s2w), so it is set to 0; a stored accumulated rotation angle
+        # would otherwise push s2w out of its range. The spin uses the pitch *rate*.
+        poses[:, 5] = 0.0
         offsets = rail_offsets(track[w], geometry)
         records, solves = search_wheelset_history(poses, offsets, wheel, rail, geometry,
                                                   settings.search, settings.warm_start)
