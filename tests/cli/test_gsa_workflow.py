@@ -154,6 +154,10 @@ def test_summary_plots_top_and_alias(tmp_path):
     variables = yaml.safe_load(result.output)["variables"]
     assert [v["path"] for v in variables] == ["x3", "x4"]
     assert variables[0]["lower"] == 0 and variables[0]["upper"] == 1  # uniform support
+    from bogie_cli.config.study import DesignVariable
+
+    for item in variables:  # the printed block is what `bogie optimize` accepts as variables
+        DesignVariable.model_validate(item)
     assert top_variables(tmp_path / "gsa.h5", 1, "y")[0]["path"] == "x3"
     with pytest.raises(InputError, match="no output"):
         top_variables(tmp_path / "gsa.h5", 1, "comfort.nmv")
