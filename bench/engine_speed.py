@@ -160,6 +160,14 @@ def main() -> None:
         print(f"RK4 h = {h:.1e} s: {wall:.3f} s wall, real-time factor {duration / wall:7.1f}; "
               f"car body lateral/vertical RMS {acc[:, :, 1].std():.4f}/"
               f"{acc[:, :, 2].std():.4f} m/s^2")
+    # The default: RK4 with the automatic step (engine.step_size) chosen from the speed.
+    solver = SolverConfig(output_rate=200.0)
+    t = time.perf_counter()
+    out = run_simulation(model, SPEED, duration, solver, start_distance=0.0)
+    wall = time.perf_counter() - t
+    results["RK4 automatic step (default)"] = (wall, out)
+    print(f"RK4 automatic step (default, h = {out.time[1] - out.time[0]:.1e} s between outputs): "
+          f"{wall:.3f} s wall, real-time factor {duration / wall:7.1f}")
     solver = SolverConfig(method="dopri5", time_step=1e-3, relative_tolerance=1e-5,
                           absolute_tolerance=1e-8)
     run_simulation(model, SPEED, 0.01, solver)

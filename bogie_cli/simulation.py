@@ -190,6 +190,17 @@ def compute_metrics(output: Any, loaded: LoadedScenario) -> tuple[dict[str, Metr
     return metrics, skipped
 
 
+def shortest_wavelength(track: Any) -> float:
+    """Shortest wavelength the track excites, for the automatic time step [m].
+
+    The band edge of synthesised irregularities; 3 m (the usual lower band edge of ERRI B176
+    synthesis) for measured or absent irregularities, whose content the resampling to the track
+    grid limits anyway.
+    """
+    irregularities = getattr(track, "irregularities", None)
+    return float(getattr(irregularities, "wavelength_min", 3.0) or 3.0)
+
+
 def run_scenario(loaded: LoadedScenario) -> RunOutcome:
     """Simulate a loaded scenario and post-process it (a failed run is an outcome, not raised)."""
     from bogie_cli.engine.simulate import run_simulation
@@ -197,7 +208,8 @@ def run_scenario(loaded: LoadedScenario) -> RunOutcome:
     config = loaded.config
     model, tables = build_model(loaded)
     output = run_simulation(model, config.speed, config.run_duration, config.solver,
-                            start_distance=0.0, on_divergence="return")
+                            start_distance=0.0, on_divergence="return",
+                            shortest_wavelength=shortest_wavelength(config.track))
     if output.status != "ok":
         return RunOutcome(output, {}, "failed", output.reason, {"all": "run diverged"}, tables,
                           model.topology)

@@ -8,7 +8,7 @@ A scenario YAML names (relative path) or embeds a vehicle and a track::
     speed: 55.556          # [m/s]
     distance: 2000.0       # [m]  (or duration [s])
     seed: 1
-    solver: {method: rk4, time_step: 5.0e-4, output_rate: 200.0}
+    solver: {method: rk4, output_rate: 200.0}   # time_step: automatic from the speed
     post: {safety: {vehicle_category: passenger}}
 
 Loading (``load_scenario``) resolves the file references into one merged document first, then

@@ -12,9 +12,11 @@ from bogie_cli.config.base import StrictModel, quantity
 class SolverConfig(StrictModel):
     """Time integration settings of one simulation.
 
-    The default fixed-step RK4 with 5e-4 s is stable for model A at all speeds from 5 m/s up
-    (the stiffest terms are the creep damping 2 f22/(V m) at low speed and the primary
-    longitudinal stiffness), as in the thesis, which integrates with a fixed step.
+    RK4 with a fixed step, as in the thesis. By default (``time_step: null``) the step is
+    chosen per run from the speed (``engine.step_size``): the largest step that is stable for
+    the linearised model's stiffest eigenvalue (creep damping 2 f22/(V m) at low speed, primary
+    longitudinal stiffness) with a safety factor of 2, resolves the shortest track wavelength
+    with 20 steps, is at most 2.5e-3 s and divides the output period. A number fixes the step.
     """
 
     method: Literal["rk4", "dopri5"] = Field(
@@ -22,8 +24,10 @@ class SolverConfig(StrictModel):
         "the thesis) or adaptive Dormand-Prince 5(4) with error control (dopri5; time_step is "
         "then the first step and steps never exceed 1/output_rate)"
     )
-    time_step: float = quantity(5.0e-4, units="s", gt=0, le=0.01,
-                                description="Fixed integration time step")
+    time_step: float | None = quantity(
+        None, units="s", gt=0, le=0.01,
+        description="Fixed integration time step; null chooses it from the speed (stability "
+        "and accuracy, see engine.step_size)")
     relative_tolerance: float = quantity(1e-6, units="1", gt=0, lt=1,
                                          description="dopri5 relative error tolerance")
     absolute_tolerance: float = quantity(

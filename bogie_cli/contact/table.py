@@ -1,9 +1,10 @@
 """Contact table: wheel/rail contact geometry of a wheelset as functions of its lateral shift.
 
-Produced by the contact-geometry pre-processor (``contact.geometry``) from real profiles, consumed
-by the time-domain engine (the single-wheelset model and, later, models B and C), as GENSYS's KPF
-and SIMPACK's profile tables are. Every array is sampled on the uniform grid ``lateral_displacement``
-of the wheelset relative to the track centre line, at zero yaw. Side index 0 = left, 1 = right.
+Produced by the contact-geometry pre-processor (``contact.geometry``) from real profiles,
+consumed by the time-domain engine (the single-wheelset model and, later, models B and C), as
+GENSYS's KPF and SIMPACK's profile tables are. Every array is sampled on the uniform grid
+``lateral_displacement`` of the wheelset relative to the track centre line, at zero yaw. Side
+index 0 = left, 1 = right.
 """
 
 from __future__ import annotations
@@ -29,7 +30,8 @@ class ContactTable:
     wheel_contact_lateral : ndarray, shape (n, 2)
         Lateral coordinate of the contact point in wheelset coordinates, left positive [m].
     rail_contact_lateral : ndarray, shape (n, 2)
-        Lateral coordinate of the contact point on each rail in track coordinates, left positive [m].
+        Lateral coordinate of the contact point on each rail in track coordinates, left
+        positive [m].
     wheelset_roll : ndarray, shape (n,)
         Rigid-contact roll angle of the wheelset, right-hand positive about x [rad].
     wheelset_vertical : ndarray, shape (n,)

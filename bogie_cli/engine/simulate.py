@@ -32,11 +32,21 @@ from bogie_cli.vehicle.codes import (
 )
 
 
-def _solver_values(solver: Any) -> tuple[float, float, float]:
+def _solver_values(solver: Any, model: AssembledModel | None = None, speed: float = 0.0,
+                   shortest_wavelength: float = 3.0) -> tuple[float, float, float]:
     if solver is None:
         return 5.0e-4, 200.0, 0.05
-    return float(solver.time_step), float(solver.output_rate), float(
-        solver.max_lateral_displacement)
+    rate = float(solver.output_rate)
+    if solver.time_step is None:
+        from bogie_cli.engine.step_size import automatic_time_step
+
+        if model is None or not speed > 0:
+            raise InputError("an automatic time step needs the model and a positive speed",
+                             field="solver.time_step")
+        step = automatic_time_step(model, speed, rate, shortest_wavelength)
+    else:
+        step = float(solver.time_step)
+    return step, rate, float(solver.max_lateral_displacement)
 
 
 def _method(solver: Any) -> tuple[str, float, float]:
@@ -135,7 +145,8 @@ def _args(model: AssembledModel):
 
 def run_simulation(model: AssembledModel, speed: float, duration: float, solver: Any = None,
                    start_distance: float | None = None, initial_state: np.ndarray | None = None,
-                   on_divergence: str = "raise") -> SimulationOutput:
+                   on_divergence: str = "raise",
+                   shortest_wavelength: float = 3.0) -> SimulationOutput:
     """Integrate the model at constant speed with fixed-step RK4 (compiled loop).
 
     Parameters
@@ -156,12 +167,14 @@ def run_simulation(model: AssembledModel, speed: float, duration: float, solver:
         Initial state (displacements, velocities, internal states) [SI]; default at rest.
     on_divergence : str
         ``"raise"`` (SimulationDiverged) or ``"return"`` (status ``"failed"``).
+    shortest_wavelength : float
+        Shortest track wavelength in the excitation, for the automatic time step [m].
 
     Returns
     -------
     SimulationOutput
     """
-    h, rate, limit = _solver_values(solver)
+    h, rate, limit = _solver_values(solver, model, speed, shortest_wavelength)
     method, rtol, atol = _method(solver)
     decim = _decimation(h, rate) if method == "rk4" else 1
     s0 = default_start_distance(model) if start_distance is None else float(start_distance)
@@ -188,7 +201,8 @@ def run_simulation(model: AssembledModel, speed: float, duration: float, solver:
 
 
 def run_batch(models: list[AssembledModel], speed: float, duration: float, solver: Any = None,
-              start_distance: float | None = None) -> list[SimulationOutput]:
+              start_distance: float | None = None,
+              shortest_wavelength: float = 3.0) -> list[SimulationOutput]:
     """Run designs of one topology (same elements, different parameters) in one compiled call.
 
     Failed designs come back with ``status = "failed"`` and a reason; nothing is raised.
@@ -205,6 +219,8 @@ def run_batch(models: list[AssembledModel], speed: float, duration: float, solve
         Solver settings.
     start_distance : float or None
         Start of the vehicle reference on the track [m].
+    shortest_wavelength : float
+        Shortest track wavelength in the excitation, for the automatic time step [m].
     """
     if not models:
         return []
@@ -216,7 +232,10 @@ def run_batch(models: list[AssembledModel], speed: float, duration: float, solve
                 and np.array_equal(m.arrays["tmap"][:, :2], ref.arrays["tmap"][:, :2]))
         if not same:
             raise InputError("run_batch needs designs of one topology", field="vehicle")
-    h, rate, limit = _solver_values(solver)
+    h, rate, limit = _solver_values(solver, ref, speed, shortest_wavelength)
+    if solver is not None and solver.time_step is None:
+        # One step for the whole batch: the smallest any design needs.
+        h = min(_solver_values(solver, m, speed, shortest_wavelength)[0] for m in models)
     decim = _decimation(h, rate)
     s0 = default_start_distance(ref) if start_distance is None else float(start_distance)
     _check(ref, speed, duration, s0)

@@ -1,0 +1,70 @@
+"""Automatic fixed time step for RK4: as large as stability and accuracy allow at the speed.
+
+Why: the stiffest terms of a railway model change with speed. Creep damping scales as
+f/(m V), so at 5 m/s it limits RK4 to about 4e-4 s, while at 200 km/h a 2.5e-3 s step is stable
+and resolves the excitation; a fixed 5e-4 s default wastes a factor of five at high speed, where
+studies spend most of their runs.
+
+Stability: RK4's stability region reaches |lambda h| ~ 2.78 on the real axis (2.83 on the
+imaginary axis). The spectral radius of the state matrix linearised at rest on tangent track with
+linear creep bounds |lambda| of the smooth dynamics (creep saturation only lowers the creep
+damping); a safety factor of 0.5 leaves room for the flange spring and other nonlinear
+stiffening that the linearisation does not see.
+
+Accuracy: at least ``points_per_period`` steps per period of the shortest excitation,
+V / lambda_min, and never larger than ``maximum_step``.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from bogie_cli.engine.model import AssembledModel
+
+RK4_STABILITY_LIMIT = 2.78  # |lambda h| on the negative real axis for classical RK4 [1]
+SAFETY_FACTOR = 0.5  # margin for nonlinear stiffening (flange contact) [1]
+POINTS_PER_PERIOD = 20  # steps per period of the shortest track excitation [1]
+MAXIMUM_STEP = 2.5e-3  # upper bound on the automatic step [s]
+
+
+def automatic_time_step(
+    model: AssembledModel,
+    speed: float,
+    output_rate: float,
+    shortest_wavelength: float = 3.0,
+    points_per_period: int = POINTS_PER_PERIOD,
+    maximum_step: float = MAXIMUM_STEP,
+) -> float:
+    """Largest RK4 step that is stable, resolves the excitation and divides the output period.
+
+    Parameters
+    ----------
+    model : AssembledModel
+        The vehicle (its linearisation on tangent track gives the stiffest eigenvalue).
+    speed : float
+        Vehicle speed [m/s].
+    output_rate : float
+        Sample rate of the stored histories; the step is 1/(output_rate k) for a whole k [Hz].
+    shortest_wavelength : float
+        Shortest track wavelength in the excitation [m].
+    points_per_period : int
+        Minimum steps per period of the shortest excitation [1].
+    maximum_step : float
+        Upper bound of the step [s].
+
+    Returns
+    -------
+    float
+        Time step [s].
+    """
+    from bogie_cli.engine.stability import state_matrix
+
+    eigenvalues = np.linalg.eigvals(state_matrix(model, float(speed)))
+    radius = float(np.max(np.abs(eigenvalues))) if eigenvalues.size else 0.0
+    stable = SAFETY_FACTOR * RK4_STABILITY_LIMIT / radius if radius > 0 else maximum_step
+    accurate = shortest_wavelength / (points_per_period * float(speed))
+    bound = min(stable, accurate, maximum_step)
+    steps_per_output = max(1, math.ceil(1.0 / (output_rate * bound) - 1e-9))
+    return 1.0 / (output_rate * steps_per_output)

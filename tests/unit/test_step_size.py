@@ -1,0 +1,45 @@
+"""Automatic RK4 step: divides the output period, respects stability, and changes nothing
+a user would see compared with a small fixed step."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from bogie_cli.config.scenario import load_scenario
+from bogie_cli.engine.stability import state_matrix
+from bogie_cli.engine.step_size import RK4_STABILITY_LIMIT, automatic_time_step
+from bogie_cli.simulation import build_model, run_scenario
+from tests.cli.conftest import SCENARIOS
+
+
+@pytest.mark.parametrize("speed", [5.0, 30.0, 55.556, 83.0])
+def test_step_is_stable_and_divides_the_output_period(speed):
+    loaded = load_scenario(SCENARIOS / "default.yaml", {"speed": speed, "distance": 50.0})
+    model, _ = build_model(loaded)
+    step = automatic_time_step(model, speed, 200.0, 3.0)
+    ratio = 1.0 / (200.0 * step)
+    assert ratio == pytest.approx(round(ratio), abs=1e-9)
+    radius = np.max(np.abs(np.linalg.eigvals(state_matrix(model, speed))))
+    # RK4's real-axis stability bound is |lambda h| < 2.78; the step keeps a factor-2 margin.
+    assert radius * step <= 0.5 * RK4_STABILITY_LIMIT + 1e-12
+    assert step <= 3.0 / (20 * speed) + 1e-12  # 20 steps per period of a 3 m wavelength
+
+
+def test_slow_speed_needs_a_smaller_step_than_high_speed():
+    # Creep damping scales as f/(m V): at 5 m/s the step must be several times smaller.
+    slow = build_model(load_scenario(SCENARIOS / "default.yaml", {"speed": 5.0}))[0]
+    fast = build_model(load_scenario(SCENARIOS / "default.yaml", {"speed": 55.556}))[0]
+    assert automatic_time_step(slow, 5.0, 200.0) < 0.5 * automatic_time_step(fast, 55.556, 200.0)
+
+
+def test_automatic_step_matches_a_small_fixed_step():
+    # Self-consistency (RK4 converges as h^4): metrics from the automatic step agree with a
+    # 5e-4 s run to 1e-3 relative (measured 2e-4 at worst for Archard volume on 2 km).
+    overrides = {"distance": 500.0}
+    auto = run_scenario(load_scenario(SCENARIOS / "default.yaml", overrides))
+    fixed = run_scenario(load_scenario(SCENARIOS / "default.yaml",
+                                       {**overrides, "solver.time_step": 5e-4}))
+    assert auto.status == fixed.status == "ok"
+    for name, metric in fixed.metrics.items():
+        assert auto.metrics[name].value == pytest.approx(metric.value, rel=1e-3, abs=1e-12), name
