@@ -16,7 +16,7 @@ class SolverConfig(StrictModel):
     chosen per run from the speed (``engine.step_size``): the largest step that is stable for
     the linearised model's stiffest eigenvalue (creep damping 2 f22/(V m) at low speed, primary
     longitudinal stiffness) with a safety factor of 2, resolves the shortest track wavelength
-    with 20 steps, is at most 2.5e-3 s and divides the output period. A number fixes the step.
+    with 10 steps, is at most 5e-3 s and divides the output period. A number fixes the step.
     """
 
     method: Literal["rk4", "dopri5"] = Field(

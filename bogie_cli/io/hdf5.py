@@ -60,6 +60,11 @@ def atomic_h5(path: str | Path, copy_existing: bool = False) -> Iterator[h5py.Fi
             shutil.copyfile(path, temporary)
         with h5py.File(temporary, "a" if copy_existing else "w") as h5:
             yield h5
+        # mkstemp creates 0600; give the file the mode a plain open() would (umask applies),
+        # so part files on a shared cluster file system stay readable by the group.
+        umask = os.umask(0)
+        os.umask(umask)
+        os.chmod(temporary, 0o666 & ~umask)
         os.replace(temporary, path)
     except BaseException:
         with contextlib.suppress(OSError):

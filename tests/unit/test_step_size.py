@@ -23,7 +23,7 @@ def test_step_is_stable_and_divides_the_output_period(speed):
     radius = np.max(np.abs(np.linalg.eigvals(state_matrix(model, speed))))
     # RK4's real-axis stability bound is |lambda h| < 2.78; the step keeps a factor-2 margin.
     assert radius * step <= 0.5 * RK4_STABILITY_LIMIT + 1e-12
-    assert step <= 3.0 / (20 * speed) + 1e-12  # 20 steps per period of a 3 m wavelength
+    assert step <= 3.0 / (10 * speed) + 1e-12  # 10 steps per period of a 3 m wavelength
 
 
 def test_slow_speed_needs_a_smaller_step_than_high_speed():
@@ -35,7 +35,7 @@ def test_slow_speed_needs_a_smaller_step_than_high_speed():
 
 def test_automatic_step_matches_a_small_fixed_step():
     # Self-consistency (RK4 converges as h^4): metrics from the automatic step agree with a
-    # 5e-4 s run to 1e-3 relative (measured 2e-4 at worst for Archard volume on 2 km).
+    # 5e-4 s run to 1e-3 relative (measured 2.5e-4 at worst, Archard volume on 2 km).
     overrides = {"distance": 500.0}
     auto = run_scenario(load_scenario(SCENARIOS / "default.yaml", overrides))
     fixed = run_scenario(load_scenario(SCENARIOS / "default.yaml",
