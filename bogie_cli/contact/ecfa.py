@@ -888,36 +888,50 @@ probe_gap, min_lateral_curvature
                 need_scan = False
             if ok:
                 n_cand = _add_candidate(cand, cand_pen, n_cand, s, -delta, distinct_distance)
-    # Probe for contacts arising away from the known ones.
+    # Probe for contacts arising away from the known ones: vertical gap of the lowest circle
+    # points every probe_step. Coarse pass every 4 stations; the stations between two coarse
+    # ones are evaluated only where either coarse gap is below probe_gap + 0.5 mm (over 4
+    # stations = 2 mm the gap cannot dip by more than ~0.04 mm: curvature differences stay
+    # below 1/(13 mm)), so parts far from the rail cost a quarter.
     nw = wheel_knots.size
     w0 = wheel_knots[0]
     nst = int((wheel_knots[nw - 1] - w0) / probe_step) + 1
-    g_prev2 = 1.0e9
-    g_prev = 1.0e9
     ca = math.cos(inclination)
     sa = math.sin(inclination)
     sb0 = math.sin(beta0)
     cb0 = math.cos(beta0)
-    for j in range(nst + 1):
-        if j < nst:
-            # Lowest circle points only (cheap); the seed's angle is refined below.
-            g_now, _, _ = _station_gap_sc_nb(
-                centre, rot, wheel_offset, rail_y, rail_z, ca, sa, wheel_knots, wheel_coef,
-                rail_knots, rail_coef, w0 + j * probe_step, sb0, cb0)
-        else:
-            g_now = 1.0e9
-        # Station j-1 is a local minimum below the probe gap: seed Newton there.
-        if j >= 1 and g_prev < probe_gap and g_prev <= g_prev2 and g_prev <= g_now:
-            w_prev = w0 + (j - 1) * probe_step
+    gaps = np.full(nst, 1.0e9)
+    for j in range(0, nst, 4):
+        gaps[j], _, _ = _station_gap_sc_nb(centre, rot, wheel_offset, rail_y, rail_z, ca, sa,
+                                           wheel_knots, wheel_coef, rail_knots, rail_coef,
+                                           w0 + j * probe_step, sb0, cb0)
+    refine = probe_gap + 5.0e-4
+    for j in range(0, nst - 1, 4):
+        j1 = min(j + 4, nst - 1)
+        if gaps[j] < refine or gaps[j1] < refine or j1 % 4 != 0:
+            for i in range(j + 1, j1):
+                gaps[i], _, _ = _station_gap_sc_nb(
+                    centre, rot, wheel_offset, rail_y, rail_z, ca, sa, wheel_knots,
+                    wheel_coef, rail_knots, rail_coef, w0 + i * probe_step, sb0, cb0)
+    if (nst - 1) % 4 != 0:
+        gaps[nst - 1], _, _ = _station_gap_sc_nb(
+            centre, rot, wheel_offset, rail_y, rail_z, ca, sa, wheel_knots, wheel_coef,
+            rail_knots, rail_coef, w0 + (nst - 1) * probe_step, sb0, cb0)
+    for j in range(nst):
+        left = gaps[j - 1] if j > 0 else 1.0e9
+        right = gaps[j + 1] if j < nst - 1 else 1.0e9
+        # A local minimum below the probe gap, away from the known solutions: seed Newton.
+        if gaps[j] < probe_gap and gaps[j] <= left and gaps[j] <= right:
+            w_j = w0 + j * probe_step
             near = False
             for c in range(n_cand):
-                if abs(cand[c, 2] - w_prev) < 1.5 * probe_step:
+                if abs(cand[c, 2] - w_j) < 1.5 * probe_step:
                     near = True
             if not near and n_newton < 8:
                 _, s[0], s[1], s[3] = _station_gap_yawed_nb(
                     centre, rot, wheel_offset, rail_y, rail_z, inclination, wheel_knots,
-                    wheel_coef, rail_knots, rail_coef, w_prev, beta0)
-                s[2] = w_prev
+                    wheel_coef, rail_knots, rail_coef, w_j, beta0)
+                s[2] = w_j
                 ok, delta, _ = newton_contact_nb(s, centre, rot, wheel_offset, rail_y,
                                                  rail_z, inclination, wheel_knots,
                                                  wheel_coef, rail_knots, rail_coef,
@@ -926,8 +940,6 @@ probe_gap, min_lateral_curvature
                 if ok:
                     n_cand = _add_candidate(cand, cand_pen, n_cand, s, -delta,
                                             distinct_distance)
-        g_prev2 = g_prev
-        g_prev = g_now
     if need_scan or n_cand == 0:
         seeds = np.empty((3, 4))
         n_seeds = scan_seeds_nb(centre, rot, wheel_offset, rail_y, rail_z, inclination,
