@@ -97,6 +97,63 @@ class RunOutcome:
         return {name: float(metric.value) for name, metric in self.metrics.items()}
 
 
+#: Shipped profiles, the last place a relative profile path is looked for.
+SHIPPED_PROFILES = Path(__file__).resolve().parent.parent / "profiles"
+
+
+def _profile_path(name: str, loaded: LoadedScenario, field_name: str) -> Path:
+    path = Path(name)
+    candidates = [path] if path.is_absolute() else [
+        (loaded.vehicle_dir or loaded.base_dir) / path,
+        (loaded.source.resolve().parent / path) if loaded.source else path,
+        SHIPPED_PROFILES / path,
+    ]
+    for candidate in candidates:
+        if candidate.exists():
+            return candidate
+    raise InputError(
+        f"profile file '{name}' not found (looked in "
+        f"{', '.join(str(c.parent) for c in candidates)}).",
+        file=str(loaded.source) if loaded.source else None,
+        field=f"vehicle.contact.profiles.{field_name}",
+    )
+
+
+def contact_table_for(loaded: LoadedScenario):
+    """Real-profile contact table of the scenario's vehicle, or None for conical contact.
+
+    Built by the contact-geometry pre-processor (``contact.geometry``) from the vehicle's
+    ``contact.profiles`` on the track's nominal gauge, as GENSYS's KPF or SIMPACK's profile
+    tables are before the time integration.
+    """
+    from bogie_cli.contact.geometry import contact_table, parse_inclination
+    from bogie_cli.io.profile_files import read_profile
+
+    config = loaded.config
+    contact = config.vehicle.contact
+    if contact.normal_contact != "table":
+        return None
+    profiles = contact.profiles
+    wheel = read_profile(_profile_path(profiles.wheel, loaded, "wheel"), kind="wheel")
+    rail = read_profile(_profile_path(profiles.rail, loaded, "rail"), kind="rail")
+    options: dict[str, Any] = {}
+    if profiles.wheel_right:
+        options["wheel_right"] = read_profile(
+            _profile_path(profiles.wheel_right, loaded, "wheel_right"), kind="wheel")
+    if profiles.rail_right:
+        options["rail_right"] = read_profile(
+            _profile_path(profiles.rail_right, loaded, "rail_right"), kind="rail")
+    try:
+        inclination = parse_inclination(profiles.inclination)
+    except (ValueError, InputError) as error:
+        raise InputError(f"rail inclination: {error}", field="vehicle.contact.profiles.inclination",
+                         file=str(loaded.source) if loaded.source else None) from None
+    return contact_table(
+        wheel, rail, gauge=config.track.gauge, back_to_back=profiles.back_to_back,
+        wheel_radius=contact.rolling_radius, inclination=inclination,
+        y_max=profiles.lateral_range, points=profiles.points, **options)
+
+
 def build_model(loaded: LoadedScenario):
     """Sample the track over the run and assemble the vehicle on it.
 
@@ -111,7 +168,8 @@ def build_model(loaded: LoadedScenario):
     from bogie_cli.engine.assembly import assemble, build_topology
 
     config = loaded.config
-    topology = build_topology(config.vehicle, 0.5 * config.track.rail_centre_distance)
+    table = contact_table_for(loaded)
+    topology = build_topology(config.vehicle, 0.5 * config.track.rail_centre_distance, table)
     offsets = np.array([body[4] for body in topology.bodies], dtype=float)
     rear, front = float(offsets.min()), float(offsets.max())
     start = rear - TRACK_MARGIN
@@ -389,7 +447,8 @@ def scenario_critical_speed(
     if not (0.0 < low < high):
         raise InputError(f"speed range must satisfy 0 < low < high, got {low} .. {high} m/s.",
                          field="speed_range")
-    result = critical_speed(assemble(config.vehicle, None), (low, high), n_scan=scan_points)
+    model = assemble(config.vehicle, None, contact_table_for(loaded))
+    result = critical_speed(model, (low, high), n_scan=scan_points)
     stable = bool(result.stable_in_range)
     return {
         "scenario": config.name,

@@ -145,14 +145,17 @@ class LoadedScenario:
     source : Path or None
         The scenario file.
     base_dir : Path
-        Folder against which relative paths inside the scenario (measured irregularities,
-        profiles) are resolved.
+        Folder against which relative paths inside the track (measured irregularities) are
+        resolved: the track file's folder, or the scenario's when the track is embedded.
+    vehicle_dir : Path
+        Folder against which relative paths inside the vehicle (profiles) are resolved.
     """
 
     config: ScenarioConfig
     document: dict[str, Any]
     source: Path | None
     base_dir: Path
+    vehicle_dir: Path | None = None
 
     @property
     def text(self) -> str:
@@ -184,7 +187,7 @@ def _embed(document: dict[str, Any], key: str, base_dir: Path, scenario_file: Pa
 
 def resolve_document(
     path: str | Path, references: dict[str, Any] | None = None
-) -> tuple[dict[str, Any], Path, Path]:
+) -> tuple[dict[str, Any], Path, Path, Path]:
     """Load a scenario file and embed its vehicle and track files.
 
     ``references`` replaces the ``vehicle``/``track`` entries before embedding (an override
@@ -198,14 +201,16 @@ def resolve_document(
         Folder of the scenario file.
     track_dir : Path
         Folder of the track file (relative paths inside the track resolve against it).
+    vehicle_dir : Path
+        Folder of the vehicle file (relative profile paths resolve against it).
     """
     path = Path(path)
     document = load_yaml(path)
     document.update(references or {})
     base_dir = path.resolve().parent
-    _embed(document, "vehicle", base_dir, path)
+    vehicle_dir = _embed(document, "vehicle", base_dir, path)
     track_dir = _embed(document, "track", base_dir, path)
-    return document, base_dir, track_dir
+    return document, base_dir, track_dir, vehicle_dir
 
 
 def load_scenario(
@@ -229,9 +234,10 @@ def load_scenario(
     """
     overrides = dict(overrides or {})
     references = {key: overrides.pop(key) for key in ("vehicle", "track") if key in overrides}
-    document, base_dir, track_dir = resolve_document(path, references)
+    document, base_dir, track_dir, vehicle_dir = resolve_document(path, references)
     merged = apply_overrides(document, overrides, file=str(path))
     if seed is not None:
         merged["seed"] = int(seed)
     config = validate_model(ScenarioConfig, merged, file=path)
-    return LoadedScenario(config=config, document=merged, source=Path(path), base_dir=track_dir)
+    return LoadedScenario(config=config, document=merged, source=Path(path), base_dir=track_dir,
+                          vehicle_dir=vehicle_dir)

@@ -171,6 +171,30 @@ class ContactConfig(StrictModel):
 
     flange: Flange = Field(default_factory=Flange)
 
+    class Profiles(StrictModel):
+        """Real wheel and rail profiles for ``normal_contact: table`` (contact pre-processor).
+
+        Relative paths resolve against the vehicle file's folder, then the shipped
+        ``profiles/`` folder.
+        """
+
+        wheel: str = Field("s1002_wheel_mbench_v3.prw", description="Wheel profile file (left)")
+        rail: str = Field("uic60_rail_mbench_v3_canted_1in40.prr",
+                          description="Rail profile file (left)")
+        wheel_right: str | None = Field(None, description="Right wheel profile (default: wheel)")
+        rail_right: str | None = Field(None, description="Right rail profile (default: rail)")
+        inclination: str = Field(
+            "none", description="Rail inclination '1:40', '1:20' or 'none' (the shipped UIC60 "
+            "file is already canted 1:40, so 'none' goes with it)")
+        back_to_back: float = quantity(1.360, units="m", gt=1.0, lt=2.0,
+                                       description="Flange-back (back-to-back) spacing")
+        lateral_range: float = quantity(
+            0.012, units="m", gt=0.0, le=0.03,
+            description="Half range of the tabulated lateral displacement")
+        points: int = Field(481, ge=21, le=5001, description="Tabulated lateral positions [1]")
+
+    profiles: Profiles = Field(default_factory=Profiles)
+
 
 class ModelAConfig(StrictModel):
     """Model A: car body and two bogie frames (6 DOF each), four 2-DOF wheelsets: 26 DOF."""
