@@ -69,6 +69,8 @@ class StoredMotion:
         Parsed scenario YAML (empty if none) [-].
     assumed_zero : list of str
         Datasets that were missing and taken as zero.
+    wheelsets : list of str
+        Group names of the wheelsets, in the order of axis 0.
     """
 
     time: np.ndarray
@@ -78,6 +80,7 @@ class StoredMotion:
     normal_force: np.ndarray | None
     scenario: dict
     assumed_zero: list
+    wheelsets: list
 
 
 @dataclass(frozen=True)
@@ -188,7 +191,7 @@ def read_stored_motion(path: str | Path) -> StoredMotion:
             scenario = loaded if isinstance(loaded, dict) else {}
     has_normal = bool(np.all(np.isfinite(normal)))
     return StoredMotion(time, speed, states, track, normal if has_normal else None, scenario,
-                        assumed)
+                        assumed, names)
 
 
 def _column(dataset, n, path, key) -> np.ndarray:
@@ -288,6 +291,46 @@ def compute_wear(motion: StoredMotion, geometry: WearGeometry,
     if normal_force not in ("hertz", "stored"):
         raise InputError(f"normal force source must be 'hertz' or 'stored', got "
                          f"{normal_force!r}", field="normal_force")
+    # Models whose wheelsets have no vertical and roll DOFs (e.g. model A: lateral and yaw
+    # only) store no vertical_displacement / roll_angle: put such wheelsets on the rails in
+    # rigid contact (2-D table of contact.geometry as a function of y, zero yaw; it agrees with
+    # this search to 1e-6 m, tests/validation/test_ecfa_benchmark.py), 1 micrometre deep so that
+    # the contacts are found, and take the normal forces the simulation stored.
+    rigid = [w for w, name in enumerate(motion.wheelsets)
+             if f"states/{name}/vertical_displacement" in motion.assumed_zero
+             or f"states/{name}/roll_angle" in motion.assumed_zero]
+    if rigid:
+        if motion.normal_force is None:
+            raise InputError(
+                "the result file stores no vertical displacement or roll angle of wheelset(s) "
+                f"{', '.join(motion.wheelsets[w] for w in rigid)} and no contact normal forces "
+                "(contact/<wheelset>/<side>/normal_force): the normal force cannot be found.",
+                field="states")
+        from bogie_cli.contact.geometry import contact_geometry
+
+        normal_force = "stored"
+        y_all = motion.states[rigid, :, 1]
+        limit = float(np.max(np.abs(y_all))) + 1.0e-4
+        grid = np.linspace(-limit, limit, max(int(2 * limit / 1.0e-5) + 1, 3))
+        table = contact_geometry(wheel_profile, rail_profile, gauge=geometry.gauge,
+                                 back_to_back=geometry.back_to_back,
+                                 wheel_radius=geometry.wheel_radius,
+                                 inclination=geometry.inclination,
+                                 lateral_displacement=grid).table
+        if not (np.all(np.isfinite(table.wheelset_vertical))
+                and np.all(np.isfinite(table.wheelset_roll))):
+            raise InputError("the stored lateral displacement leaves the range where both "
+                             "wheels have a rigid contact.", field="lateral_displacement")
+        dz = np.gradient(table.wheelset_vertical, grid)
+        droll = np.gradient(table.wheelset_roll, grid)
+        for w in rigid:
+            y = motion.states[w, :, 1]
+            y_dot = motion.states[w, :, 7]
+            motion.states[w, :, 2] = np.interp(y, grid, table.wheelset_vertical) - 1.0e-6
+            motion.states[w, :, 4] = np.interp(y, grid, table.wheelset_roll)
+            # Rates of the rigid constraint: dz/dt = z'(y) dy/dt, d roll/dt = roll'(y) dy/dt.
+            motion.states[w, :, 8] = np.interp(y, grid, dz) * y_dot
+            motion.states[w, :, 10] = np.interp(y, grid, droll) * y_dot
     stored = None
     if normal_force == "stored":
         if motion.normal_force is None:

@@ -125,3 +125,35 @@ def test_missing_profiles_and_bad_file_are_input_errors(bogie, motion_file, tmp_
     code, out, err = bogie("wear", tmp_path / "missing.h5", "--wheel-profile", WHEEL,
                            "--rail-profile", RAIL)
     assert code == 2 and "missing.h5" in err
+
+
+def test_wheelsets_without_vertical_dofs_use_rigid_contact_and_stored_forces(bogie, tmp_path):
+    # Model A wheelsets have lateral and yaw DOFs only: no vertical displacement or roll is
+    # stored. The post-processor puts them on the rails in rigid contact and shares the stored
+    # wheel normal force between the contacts of each wheel: the sum over the contacts of a
+    # wheel equals the stored force (round-off, 1e-9 relative).
+    t, states, track = synthetic_motion(n=120)
+    path = tmp_path / "model_a.h5"
+    write_motion_file(path, t, SPEED, states, track)
+    force = 60.0e3 + 5.0e3 * np.sin(40 * t)
+    with h5py.File(path, "a") as h5:
+        for w in range(states.shape[0]):
+            del h5[f"states/wheelset_{w}/vertical_displacement"]
+            del h5[f"states/wheelset_{w}/roll_angle"]
+            for side in ("left", "right"):
+                h5.create_dataset(f"contact/wheelset_{w}/{side}/normal_force", data=force)
+    code, out, err = bogie("wear", path, "--wheel-profile", WHEEL, "--rail-profile", RAIL,
+                           "--inclination", "none")
+    assert code == 0, err
+    with h5py.File(path, "r") as h5:
+        normal = h5["wear_postprocessor/wheelset_0/normal_force"][()]
+        np.testing.assert_allclose(normal.sum(axis=2), np.stack([force, force], axis=1),
+                                   rtol=1e-9)
+        assert "vertical_displacement" in h5["wear_postprocessor"].attrs["assumed_zero"]
+    # Without stored forces the normal force is unknown: an input error naming the datasets.
+    with h5py.File(path, "a") as h5:
+        del h5["contact"]
+        del h5["wear_postprocessor"]
+    code, out, err = bogie("wear", path, "--wheel-profile", WHEEL, "--rail-profile", RAIL,
+                           "--inclination", "none")
+    assert code == 2 and "normal_force" in err
