@@ -80,8 +80,8 @@ class RunOutcome:
         Metric group -> why it was not computed (e.g. a record too short for EN 12299 blocks).
     track : TrackTables
         The sampled track the run used.
-    topology : Topology
-        The vehicle topology (body names and offsets) the run used.
+    model : AssembledModel
+        The assembled vehicle on the track the run used.
     """
 
     output: Any
@@ -90,18 +90,23 @@ class RunOutcome:
     reason: str
     skipped: dict[str, str] = field(default_factory=dict)
     track: Any = None
-    topology: Any = None
+    model: Any = None
+
+    @property
+    def topology(self) -> Any:
+        """The vehicle topology (body names and offsets) of the run."""
+        return None if self.model is None else self.model.topology
 
     def metric_values(self) -> dict[str, float]:
         """``{"comfort.nmv": value, ...}`` for studies [SI units of each metric]."""
         return {name: float(metric.value) for name, metric in self.metrics.items()}
 
 
-#: Shipped profiles, the last place a relative profile path is looked for.
-SHIPPED_PROFILES = Path(__file__).resolve().parent.parent / "profiles"
 
 
 def _profile_path(name: str, loaded: LoadedScenario, field_name: str) -> Path:
+    from bogie_cli.io.profile_files import SHIPPED_PROFILES
+
     path = Path(name)
     candidates = [path] if path.is_absolute() else [
         (loaded.vehicle_dir or loaded.base_dir) / path,
@@ -270,13 +275,46 @@ def run_scenario(loaded: LoadedScenario) -> RunOutcome:
                             shortest_wavelength=shortest_wavelength(config.track))
     if output.status != "ok":
         return RunOutcome(output, {}, "failed", output.reason, {"all": "run diverged"}, tables,
-                          model.topology)
+                          model)
     metrics, skipped = compute_metrics(output, loaded)
-    return RunOutcome(output, metrics, "ok", "", skipped, tables, model.topology)
+    return RunOutcome(output, metrics, "ok", "", skipped, tables, model)
 
 
-def _write_output(h5, output: Any, tables: Any, topology: Any) -> None:
+_COORDINATES = ("longitudinal_displacement", "lateral_displacement", "vertical_displacement",
+                "roll_angle", "pitch_angle", "yaw_angle")
+_COORDINATE_UNITS = ("m", "m", "m", "rad", "rad", "rad")
+
+
+def _write_dependent_coordinates(states, output: Any, model: Any) -> None:
+    """Store the wheelsets' dependent coordinates (model A: roll from thesis Eq. 1 and cross
+    level, height from the vertical level), so every wheelset has its full pose
+    q = [x y z psi phi theta] (thesis Eq. 25) for the wear post-processor."""
+    from bogie_cli.engine.simulate import body_motion
     from bogie_cli.io.hdf5 import write_dataset
+
+    for wheelset in output.wheelset_names:
+        if wheelset not in model.topology.body_names:
+            continue
+        displacement, velocity = body_motion(model, output, wheelset)
+        group = states.require_group(wheelset)
+        for index, (quantity, units) in enumerate(zip(_COORDINATES, _COORDINATE_UNITS,
+                                                      strict=True)):
+            if quantity in group:
+                continue
+            dataset = write_dataset(group, quantity, displacement[:, index], units,
+                                    f"{quantity.replace('_', ' ')} of {wheelset} relative to the "
+                                    "track frame (dependent coordinate, kinematic constraint)")
+            dataset.attrs["dependent"] = True
+            rate = write_dataset(group, _RATE_NAMES[quantity], velocity[:, index], f"{units}/s",
+                                 f"time derivative of {quantity.replace('_', ' ')} of "
+                                 f"{wheelset} (dependent coordinate)")
+            rate.attrs["dependent"] = True
+
+
+def _write_output(h5, output: Any, tables: Any, model: Any) -> None:
+    from bogie_cli.io.hdf5 import write_dataset
+
+    topology = None if model is None else model.topology
 
     write_dataset(h5, "time", output.time, "s", "Time from the start of the run")
     write_dataset(h5, "distance", output.distance, "m",
@@ -290,6 +328,8 @@ def _write_output(h5, output: Any, tables: Any, topology: Any) -> None:
         rate = _RATE_NAMES.get(quantity, quantity + "_rate")
         write_dataset(group, rate, output.velocity[:, column], f"{units}/s",
                       f"time derivative of {quantity.replace('_', ' ')} of {body}")
+    if model is not None:
+        _write_dependent_coordinates(states, output, model)
     accelerations = h5.require_group("accelerations")
     if output.carbody_acceleration.shape[1] > 0:
         floor = write_dataset(
@@ -353,7 +393,7 @@ def write_result(path: str | Path, loaded: LoadedScenario, outcome: RunOutcome) 
         h5.attrs["static_axle_load"] = float(outcome.output.static_axle_load)
         h5.attrs["total_mass"] = float(outcome.output.total_mass)
         write_text(h5, "scenario", loaded.text)
-        _write_output(h5, outcome.output, outcome.track, outcome.topology)
+        _write_output(h5, outcome.output, outcome.track, outcome.model)
         for name, metric in outcome.metrics.items():
             extra = {}
             if metric.per_point:

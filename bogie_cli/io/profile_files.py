@@ -36,6 +36,11 @@ __all__ = ["read_profile", "read_profile_points"]
 _NUMBER_SPLIT = re.compile(r"[,\s;]+")
 
 
+
+#: Shipped profiles folder (profiles/ at the top of the project), where relative profile names
+#: are looked for last.
+SHIPPED_PROFILES = Path(__file__).resolve().parent.parent.parent / "profiles"
+
 def _read_text(path: Path) -> list[str]:
     if not path.exists():
         raise ProfileError("profile file not found", file=str(path))

@@ -164,7 +164,13 @@ def read_stored_motion(path: str | Path) -> StoredMotion:
         for w, name in enumerate(names):
             for j, q in enumerate(STATE_QUANTITIES):
                 key = f"states/{name}/{q}"
-                if key in h5:
+                # A coordinate the simulation derived from a kinematic constraint (model A's
+                # conical roll, thesis Eq. 1, and track-following height; attr `dependent`) is not
+                # the real-profile pose: treat it as absent, so the wheelset is put in rigid
+                # contact on the real profiles below.
+                dependent = key in h5 and bool(h5[key].attrs.get("dependent", False))
+                if key in h5 and not (dependent and q in ("vertical_displacement", "roll_angle",
+                                                           "vertical_velocity", "roll_rate")):
                     states[w, :, j] = _column(h5[key], n, path, key)
                 elif q in ("lateral_displacement", "yaw_angle"):
                     raise ResultFileError(f"missing '{key}'.", file=str(path), field=key)
@@ -236,6 +242,7 @@ def geometry_from_scenario(scenario: dict, base: Path, wheel_profile=None, rail_
         Geometry for :func:`compute_wear`.
     """
     from bogie_cli.contact.geometry import parse_inclination
+    from bogie_cli.io.profile_files import SHIPPED_PROFILES
 
     def resolve(value, what):
         if value is None:
@@ -243,18 +250,29 @@ def geometry_from_scenario(scenario: dict, base: Path, wheel_profile=None, rail_
                              "stored in the result file names none).", field=f"{what}_profile")
         candidate = Path(str(value))
         if not candidate.is_absolute() and not candidate.exists():
+            # Relative names: the result file's folder, then the shipped profiles/ folder
+            # (where the vehicle schema's default S1002/UIC60 names point).
             candidate = base / candidate
+            if not candidate.exists() and (SHIPPED_PROFILES / str(value)).exists():
+                candidate = SHIPPED_PROFILES / str(value)
         return str(candidate)
 
-    wheel = resolve(wheel_profile or _find_key(scenario, ("wheel_profile",)), "wheel")
-    rail = resolve(rail_profile or _find_key(scenario, ("rail_profile",)), "rail")
+    # The vehicle schema keeps the real profiles in vehicle.contact.profiles (used by the
+    # contact table of the single wheelset and, for model A, only here).
+    profiles = ((scenario.get("vehicle") or {}).get("contact") or {}).get("profiles") or {}
+    wheel = resolve(wheel_profile or profiles.get("wheel")
+                    or _find_key(scenario, ("wheel_profile",)), "wheel")
+    rail = resolve(rail_profile or profiles.get("rail")
+                   or _find_key(scenario, ("rail_profile",)), "rail")
     incl = inclination
+    if incl is None:
+        incl = profiles.get("inclination")
     if incl is None:
         incl = _find_key(scenario, ("rail_inclination", "inclination"))
     angle = parse_inclination(incl) if incl is not None else math.atan(1.0 / 40.0)
     gauge = _find_key(scenario, ("gauge", "track_gauge"))
     b2b = _find_key(scenario, ("back_to_back", "flange_back_distance"))
-    r0 = _find_key(scenario, ("wheel_radius", "nominal_rolling_radius"))
+    r0 = _find_key(scenario, ("wheel_radius", "nominal_rolling_radius", "rolling_radius"))
     return WearGeometry(wheel, rail, float(gauge) if gauge else 1.435,
                         float(b2b) if b2b else 1.360, float(r0) if r0 else 0.460, angle)
 
