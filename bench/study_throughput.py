@@ -27,7 +27,13 @@ import numpy as np
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
-from bogie_cli.studies.runner import EvaluatorSpec, Job, JobRunner, run_job  # noqa: E402
+from bogie_cli.studies.runner import (  # noqa: E402
+    DASK_WORKER_CONFIG,
+    EvaluatorSpec,
+    Job,
+    JobRunner,
+    run_job,
+)
 
 
 def _scenario_jobs(count: int, distance: float, seed: int) -> list[Job]:
@@ -117,7 +123,12 @@ def main() -> None:
         print(f"[{label}] results identical in-process vs processes: {same}")
 
     if not args.no_dask:
+        import dask
         from distributed import Client, LocalCluster
+
+        # Compute-bound workers (runner.DASK_WORKER_CONFIG): no MALLOC_TRIM_THRESHOLD_ from the
+        # nanny, no sampling profiler; the SLURM recipe does the same for real clusters.
+        dask.config.set(DASK_WORKER_CONFIG)
 
         with LocalCluster(n_workers=2, processes=True, threads_per_worker=1,
                           host="127.0.0.1", dashboard_address=None) as cluster, \

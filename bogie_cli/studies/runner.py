@@ -37,6 +37,20 @@ from bogie_cli.errors import InputError, SimulationDiverged
 
 ExecutorKind = Literal["inprocess", "processes", "dask"]
 
+#: Dask settings for compute-bound simulation workers. The nanny exports
+#: MALLOC_TRIM_THRESHOLD_=65536 to its workers; setting it switches off glibc's dynamic mmap
+#: threshold, so every array above 128 kB is a fresh mmap with page faults: measured here, a
+#: model-A evaluation ran 33 % slower inside a Dask worker than in a plain process, and at parity
+#: without it. The sampling profiler (a 10 ms timer thread) and the GIL monitor are off for the
+#: same reason (GIL contention with the simulation). Apply with ``dask.config.set`` before a
+#: LocalCluster starts, or as the environment variables of ``examples/slurm/`` for
+#: ``dask worker`` processes.
+DASK_WORKER_CONFIG = {
+    "distributed.nanny.pre-spawn-environ.MALLOC_TRIM_THRESHOLD_": None,
+    "distributed.worker.profile.enabled": False,
+    "distributed.admin.system-monitor.gil.enabled": False,
+}
+
 
 @dataclass(frozen=True)
 class EvaluatorSpec:

@@ -23,6 +23,10 @@ source "${BOGIE_VENV:-$HOME/bogie/.venv}/bin/activate"
 
 export NUMBA_CACHE_DIR=${NUMBA_CACHE_DIR:-$SLURM_SUBMIT_DIR/.numba_cache}
 export OMP_NUM_THREADS=1 MKL_NUM_THREADS=1 OPENBLAS_NUM_THREADS=1
+# Compute-bound workers (bogie_cli.studies.runner.DASK_WORKER_CONFIG): the nanny's default
+# MALLOC_TRIM_THRESHOLD_ makes every large numpy array a fresh mmap (a third slower here), and
+# the sampling profiler competes for the GIL.
+export DASK_CONFIG=${DASK_CONFIG:-$SLURM_SUBMIT_DIR/examples/slurm/dask}
 SCHEDULER_FILE=$SLURM_SUBMIT_DIR/dask-scheduler-$SLURM_JOB_ID.json
 rm -f "$SCHEDULER_FILE"
 
