@@ -367,13 +367,27 @@ def wheelset_offsets(topology: Any, wheelset_names: list[str]) -> np.ndarray:
     return np.array([offsets.get(name, 0.0) for name in wheelset_names], dtype=float)
 
 
+def write_metrics(h5: Any, metrics: Mapping[str, Metric]) -> None:
+    """Write post-processor metrics at ``metrics/<group>/<name>`` with their per-point values."""
+    from bogie_cli.io.hdf5 import write_metric
+
+    for name, metric in metrics.items():
+        extra: dict[str, Any] = {}
+        if metric.per_point:
+            extra["per_point_names"] = list(metric.per_point)
+            extra["per_point_values"] = np.array(list(metric.per_point.values()), dtype=float)
+        if metric.classification:
+            extra["classification"] = metric.classification
+        write_metric(h5, name, metric.value, metric.units, metric.method, limit=metric.limit,
+                     extra=extra)
+
+
 def write_result(path: str | Path, loaded: LoadedScenario, outcome: RunOutcome) -> None:
     """Write one self-describing result file atomically (ARCHITECTURE section 4)."""
     from bogie_cli.io.hdf5 import (
         SIMULATION_FILETYPE,
         atomic_h5,
         write_header,
-        write_metric,
         write_text,
     )
 
@@ -394,15 +408,7 @@ def write_result(path: str | Path, loaded: LoadedScenario, outcome: RunOutcome) 
         h5.attrs["total_mass"] = float(outcome.output.total_mass)
         write_text(h5, "scenario", loaded.text)
         _write_output(h5, outcome.output, outcome.track, outcome.model)
-        for name, metric in outcome.metrics.items():
-            extra = {}
-            if metric.per_point:
-                extra["per_point_names"] = list(metric.per_point)
-                extra["per_point_values"] = np.array(list(metric.per_point.values()), dtype=float)
-            if metric.classification:
-                extra["classification"] = metric.classification
-            write_metric(h5, name, metric.value, metric.units, metric.method,
-                         limit=metric.limit, extra=extra)
+        write_metrics(h5, outcome.metrics)
         if outcome.skipped:
             h5.attrs["skipped_metrics"] = "; ".join(f"{k}: {v}" for k, v in
                                                     outcome.skipped.items())
@@ -503,3 +509,82 @@ def scenario_critical_speed(
         "units": {"critical_speed": "m/s", "critical_speed_kmh": "km/h",
                   "hunting_frequency": "Hz", "max_real_part": "1/s"},
     }
+
+
+def _stored_output(h5: Any) -> Any:
+    """The time histories of a result file, shaped like ``SimulationOutput`` for the metrics."""
+    from types import SimpleNamespace
+
+    wheelsets = sorted(h5["contact"].keys(), key=lambda name: int(name.split("_")[-1])) \
+        if "contact" in h5 else []
+
+    def per_wheel(stored: str) -> np.ndarray:
+        n = h5["time"].shape[0]
+        data = np.zeros((n, len(wheelsets), 2))
+        for index, name in enumerate(wheelsets):
+            for side_index, side in enumerate(("left", "right")):
+                data[:, index, side_index] = h5[f"contact/{name}/{side}/{stored}"][()]
+        return data
+
+    n = h5["time"].shape[0]
+    floor = h5.get("accelerations/floor")
+    bogie = h5.get("accelerations/bogie_lateral")
+    output = SimpleNamespace(
+        time=h5["time"][()],
+        distance=h5["distance"][()],
+        speed=float(h5.attrs["speed"]),
+        static_axle_load=float(h5.attrs["static_axle_load"]),
+        carbody_acceleration=floor[()] if floor is not None else np.zeros((n, 0, 3)),
+        carbody_points=[str(p) for p in floor.attrs["point_names"]] if floor is not None else [],
+        bogie_lateral_acceleration=bogie[()] if bogie is not None else np.zeros((n, 0)),
+        wheelset_names=wheelsets,
+    )
+    for stored, attribute in _OUTPUT_FIELDS.items():
+        setattr(output, attribute, per_wheel(stored))
+    return output
+
+
+def postprocess_file(path: str | Path, overrides: Mapping[str, Any] | None = None) -> dict:
+    """Recompute the comfort, safety and wear metrics of a stored result (``bogie post``).
+
+    Post-processing never re-runs the simulation: the metrics come from the stored time
+    histories with the stored scenario's ``post`` settings, changed by ``overrides`` (only
+    ``post.*`` paths, e.g. ``{"post.settle_distance": 200.0}``). The file's ``metrics/comfort``,
+    ``metrics/safety`` and ``metrics/wear`` groups are replaced atomically; every other group
+    (time histories, ``wear_ecfa`` of ``bogie wear``) is left as it was.
+
+    Returns
+    -------
+    dict
+        ``{"metrics": {name: value}, "skipped": {group: reason}}``.
+    """
+    import yaml
+
+    from bogie_cli.config.scenario import ScenarioConfig
+    from bogie_cli.io.hdf5 import SIMULATION_FILETYPE, atomic_h5, open_result
+    from bogie_cli.io.yaml_files import apply_overrides, validate_model
+
+    overrides = dict(overrides or {})
+    for key in overrides:
+        if not key.startswith("post."):
+            raise InputError("only post-processing settings can change without re-running the "
+                             "simulation; expected a path starting with 'post.'.", field=key)
+    with open_result(path, SIMULATION_FILETYPE) as h5:
+        if str(h5.attrs.get("status")) != "ok":
+            raise InputError("the run did not complete (status failed): nothing to "
+                             "post-process.", file=str(path), field="status")
+        document = yaml.safe_load(h5["scenario"][()].decode("utf-8"))
+        output = _stored_output(h5)
+    document = apply_overrides(document, overrides, file=str(path))
+    config = validate_model(ScenarioConfig, document, file=path, prefix="")
+    loaded = LoadedScenario(config=config, document=document, source=Path(path),
+                            base_dir=Path(path).parent)
+    metrics, skipped = compute_metrics(output, loaded)
+    with atomic_h5(path, copy_existing=True) as h5:
+        for group in ("comfort", "safety", "wear"):
+            if f"metrics/{group}" in h5:
+                del h5[f"metrics/{group}"]
+        write_metrics(h5, metrics)
+        h5.attrs["post_settings"] = yaml.safe_dump(config.post.model_dump(mode="json"))
+    return {"metrics": {name: float(m.value) for name, m in metrics.items()},
+            "skipped": skipped}

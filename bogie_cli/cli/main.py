@@ -18,6 +18,7 @@ from bogie_cli.errors import BogieError
 #: Command modules in ``bogie_cli.cli``, each with ``register(app)``; listed in help order.
 COMMAND_MODULES = (
     "simulate",
+    "post",
     "validate",
     "schema",
     "inspect",
