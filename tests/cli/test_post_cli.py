@@ -41,7 +41,7 @@ def test_post_settings_change_the_metrics_only(stored_run, tmp_path, bogie):
     copy = tmp_path / "copy.h5"
     shutil.copyfile(stored_run, copy)
     before = _metrics(bogie, copy)
-    code, out, err = bogie("post", copy, "--set", "post.settle_distance=250",
+    code, out, err = bogie("post", copy, "--set", "post.settle_distance=150",
                            "--set", "post.wear.wear_coefficient=2e-4", "--json")
     assert code == 0, err
     after = _metrics(bogie, copy)
