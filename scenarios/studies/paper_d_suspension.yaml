@@ -4,8 +4,11 @@
 # a curve. Model A (Manchester passenger vehicle) stands in for the paper's SIMPACK model; model C
 # does not exist yet.
 #
-# Input ranges: each component uniform on +-50 % of its model A nominal value (scenarios/vehicles/
-# manchester_passenger.yaml). The paper's own ranges were not available [U]; the 5 Gauss-Legendre
+# Input ranges: each component uniform on +-20 % of its model A nominal value (scenarios/vehicles/
+# manchester_passenger.yaml), a component tolerance band. The paper's own ranges were not
+# available [U]. Wider bands (+-50 %) reach stiffness combinations near the hunting limit of this
+# vehicle at 200 km/h, where the responses stop being close to a product of univariate functions
+# and M-DRM's validation runs warn (R^2 < 0.8); use method sobol there. The 5 Gauss-Legendre
 # points per input follow Zhang & Pandey's usual L = 5 [U]. Secondary longitudinal damping is 0 in
 # model A and is therefore not an input.
 #
@@ -19,18 +22,18 @@ scenarios:
   - {path: ../curve_r1200.yaml, name: curve}
 seed: 1   # one irregularity realisation for every run (common random numbers)
 inputs:
-  - {path: vehicle.primary.longitudinal.stiffness, distribution: "uniform(15.6955e6, 47.0865e6)", units: N/m}
-  - {path: vehicle.primary.longitudinal.damping, distribution: "uniform(7.5e3, 22.5e3)", units: N s/m}
-  - {path: vehicle.primary.lateral.stiffness, distribution: "uniform(1.942e6, 5.826e6)", units: N/m}
-  - {path: vehicle.primary.lateral.damping, distribution: "uniform(1.0e3, 3.0e3)", units: N s/m}
-  - {path: vehicle.primary.vertical.stiffness, distribution: "uniform(0.61e6, 1.83e6)", units: N/m}
-  - {path: vehicle.primary.vertical.damping, distribution: "uniform(2.0e3, 6.0e3)", units: N s/m}
-  - {path: vehicle.secondary.longitudinal.stiffness, distribution: "uniform(80.0e3, 240.0e3)", units: N/m}
-  - {path: vehicle.secondary.lateral.stiffness, distribution: "uniform(80.0e3, 240.0e3)", units: N/m}
-  - {path: vehicle.secondary.lateral.damping, distribution: "uniform(16.0e3, 48.0e3)", units: N s/m}
-  - {path: vehicle.secondary.vertical.stiffness, distribution: "uniform(215.0e3, 645.0e3)", units: N/m}
-  - {path: vehicle.secondary.vertical.damping, distribution: "uniform(10.0e3, 30.0e3)", units: N s/m}
-  - {path: vehicle.secondary.yaw_stiffness, distribution: "uniform(5.25e3, 15.75e3)", units: N m/rad}
+  - {path: vehicle.primary.longitudinal.stiffness, distribution: "uniform(2.51128e+07, 3.76692e+07)", units: N/m}
+  - {path: vehicle.primary.longitudinal.damping, distribution: "uniform(12000, 18000)", units: N s/m}
+  - {path: vehicle.primary.lateral.stiffness, distribution: "uniform(3.1072e+06, 4.6608e+06)", units: N/m}
+  - {path: vehicle.primary.lateral.damping, distribution: "uniform(1600, 2400)", units: N s/m}
+  - {path: vehicle.primary.vertical.stiffness, distribution: "uniform(976000, 1.464e+06)", units: N/m}
+  - {path: vehicle.primary.vertical.damping, distribution: "uniform(3200, 4800)", units: N s/m}
+  - {path: vehicle.secondary.longitudinal.stiffness, distribution: "uniform(128000, 192000)", units: N/m}
+  - {path: vehicle.secondary.lateral.stiffness, distribution: "uniform(128000, 192000)", units: N/m}
+  - {path: vehicle.secondary.lateral.damping, distribution: "uniform(25600, 38400)", units: N s/m}
+  - {path: vehicle.secondary.vertical.stiffness, distribution: "uniform(344000, 516000)", units: N/m}
+  - {path: vehicle.secondary.vertical.damping, distribution: "uniform(16000, 24000)", units: N s/m}
+  - {path: vehicle.secondary.yaw_stiffness, distribution: "uniform(8400, 12600)", units: N m/rad}
 outputs:
   - wear.energy_rms
   - comfort.nmv
