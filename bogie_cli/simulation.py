@@ -231,7 +231,9 @@ def compute_metrics(output: Any, loaded: LoadedScenario) -> tuple[dict[str, Metr
     bogie_acc = None
     if output.bogie_lateral_acceleration.shape[1] > 0:
         bogie_acc = output.bogie_lateral_acceleration[keep]
-        bogie_mass = float(config.vehicle.bogie_frame.mass)
+        # m+ of the simplified stability limit (12 - m+/5) is the bogie mass [t] (REFERENCES 7,
+        # [U]): frame and its two wheelsets, not the frame alone.
+        bogie_mass = float(config.vehicle.bogie_frame.mass + 2.0 * config.vehicle.wheelset.mass)
     try:
         add("safety", safety_metrics(
             output.distance[keep], output.lateral_force[keep], output.vertical_force[keep],

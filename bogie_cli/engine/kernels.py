@@ -546,9 +546,14 @@ def _accelerometers(t, x, dx, speed, bod, tmap, acc, trk, start, step, ndof, out
         cant = _val(trk, TR_CANT, i, w)
         ay_p = -v2 * kap * math.cos(cant) - GRAVITY * math.sin(cant)
         az_p = v2 * kap * math.sin(cant) - GRAVITY * (math.cos(cant) - 1.0)
-        ax = fa[o] + fa[o + 4] * pz - fa[o + 5] * py
-        ay = fa[o + 1] + fa[o + 5] * px - fa[o + 3] * pz - ay_p
-        az = fa[o + 2] + fa[o + 3] * py - fa[o + 4] * px - az_p
+        # The track frame's own angular accelerations (yaw V^2 dkappa/ds in transitions, roll
+        # V^2 d2(cant)/ds2 on cant ramps) act at the point's lever arms, as the right-hand side's
+        # pseudo-moments do on the body.
+        yaw_acc = v2 * _val(trk, TR_DKAPPA, i, w)
+        roll_acc = v2 * _val(trk, TR_DDCANT, i, w)
+        ax = fa[o] + fa[o + 4] * pz - (fa[o + 5] + yaw_acc) * py
+        ay = fa[o + 1] + (fa[o + 5] + yaw_acc) * px - (fa[o + 3] + roll_acc) * pz - ay_p
+        az = fa[o + 2] + (fa[o + 3] + roll_acc) * py - fa[o + 4] * px - az_p
         out[a, 0] = ax - GRAVITY * fu[o + 4]
         out[a, 1] = ay + GRAVITY * fu[o + 3]
         out[a, 2] = az

@@ -18,6 +18,27 @@ def _rail_held(topo: Topology, ws: int, cp: ContactParameters, jy: int) -> None:
     topo.prescribe(ws, "z", TR_VL, 1.0)
 
 
+def _rail_held_table(topo: Topology, ws: int, cp: ContactParameters, table, jy: int) -> None:
+    """Height and roll of a wheelset on a real-profile table follow the rails.
+
+    The wheelset centre follows the vertical level; its roll follows the cross level plus the
+    table's rigid-contact roll, linearised about the centred position (secant slope over
+    +-2 mm). Why linearised: the kinematic map is linear in the DOFs; the roll enters only the
+    suspension deflections, where the secant error near flange contact is small next to the
+    flange forces themselves. The lateral creep and contact angles use the exact table.
+    """
+    import numpy as np
+
+    y = np.asarray(table.lateral_displacement, dtype=float)
+    roll = np.asarray(table.wheelset_roll, dtype=float)
+    h = min(2.0e-3, 0.5 * float(y.max() - y.min()))
+    slope = float((np.interp(h, y, roll) - np.interp(-h, y, roll)) / (2.0 * h))
+    topo.couple(ws, "roll", jy, slope, 0.0)
+    topo.prescribe(ws, "roll", TR_AL, -slope)
+    topo.prescribe(ws, "roll", TR_CL, 0.5 / cp.rail_half_distance)
+    topo.prescribe(ws, "z", TR_VL, 1.0)
+
+
 def build_wheelset(mass: float, inertia: tuple, contact: ContactParameters, axle_load: float,
                    support: str = "restrained", lateral_stiffness: float = 0.0,
                    yaw_stiffness: float = 0.0, lateral_damping: float = 0.0,
@@ -62,8 +83,13 @@ def build_wheelset(mass: float, inertia: tuple, contact: ContactParameters, axle
     if contact_table is not None:
         from dataclasses import replace
 
+        # The table already holds the flange contact (contact jump, ~70 deg contact angle):
+        # the stiff flange spring acts only beyond the tabulated range, as a backstop.
+        half_range = float(min(-contact_table.lateral_displacement[0],
+                               contact_table.lateral_displacement[-1]))
         contact = replace(contact, normal_contact="table",
-                          rolling_radius=float(contact_table.nominal_rolling_radius))
+                          rolling_radius=float(contact_table.nominal_rolling_radius),
+                          flange_clearance=max(contact.flange_clearance, half_range))
         topo.contact_table = contact_table
     elif contact.normal_contact == "table":
         raise ValueError("normal_contact 'table' needs a contact_table")
@@ -73,6 +99,8 @@ def build_wheelset(mass: float, inertia: tuple, contact: ContactParameters, axle
     ws = topo.add_body("wheelset_0", mass, inertia, 0.0, r0, dofs=dofs)
     if contact.normal_contact == "rigid":
         _rail_held(topo, ws, contact, 0)
+    elif contact.normal_contact == "table":
+        _rail_held_table(topo, ws, contact, contact_table, 0)
     topo.static_axle_load = axle_load
     topo.contact("wheelset_0", ws, contact, 0.5 * axle_load)
     if support == "restrained":
