@@ -423,7 +423,10 @@ def simulate_to_file(
     seed: int | None = None,
 ) -> RunOutcome:
     """Load, run, post-process and write one scenario (``bogie simulate``)."""
+    from bogie_cli.io.hdf5 import check_output_path
+
     loaded = load_scenario(scenario_path, dict(overrides or {}), seed)
+    check_output_path(output_path)  # fail before the run, not after it
     outcome = run_scenario(loaded)
     write_result(output_path, loaded, outcome)
     return outcome
@@ -480,8 +483,9 @@ def scenario_critical_speed(
     Returns
     -------
     dict
-        ``critical_speed`` [m/s] (None when stable in the whole range), ``hunting_frequency``
-        [Hz], ``stable_in_range``, ``speed_range`` [m/s], ``speeds`` [m/s] and
+        ``critical_speed`` [m/s] (None when stable in the whole range or already unstable at
+        its lowest speed), ``hunting_frequency`` [Hz], ``stable_in_range``,
+        ``unstable_at_lowest_speed``, ``speed_range`` [m/s], ``speeds`` [m/s] and
         ``max_real_part`` [1/s] of the scan.
     """
     from bogie_cli.engine.assembly import assemble
@@ -498,13 +502,18 @@ def scenario_critical_speed(
     model = assemble(config.vehicle, None, contact_table_for(loaded))
     result = critical_speed(model, (low, high), n_scan=scan_points)
     stable = bool(result.stable_in_range)
+    # engine.stability reports 0 when a mode is already unstable at the lowest speed searched:
+    # then no critical speed was found in the range (a free wheelset, for instance).
+    unstable_at_low = not stable and float(result.critical_speed) <= 0.0
+    found = not stable and not unstable_at_low
     return {
         "scenario": config.name,
         "vehicle_model": config.vehicle.model,
-        "critical_speed": None if stable else float(result.critical_speed),
-        "critical_speed_kmh": None if stable else float(result.critical_speed) * 3.6,
-        "hunting_frequency": None if stable else float(result.hunting_frequency),
+        "critical_speed": float(result.critical_speed) if found else None,
+        "critical_speed_kmh": float(result.critical_speed) * 3.6 if found else None,
+        "hunting_frequency": float(result.hunting_frequency) if found else None,
         "stable_in_range": stable,
+        "unstable_at_lowest_speed": unstable_at_low,
         "speed_range": [float(low), float(high)],
         "speeds": result.speeds,
         "max_real_part": result.max_real_part,

@@ -39,7 +39,10 @@ def register(app: typer.Typer) -> None:
             echo_json(result)
             return
         low, high = result["speed_range"]
-        if result["stable_in_range"]:
+        if result["unstable_at_lowest_speed"]:
+            typer.echo(f"{result['scenario']}: already unstable at the lowest speed searched, "
+                       f"{low:.4g} m/s (no critical speed in the range; lower --speed-min)")
+        elif result["stable_in_range"]:
             typer.echo(f"{result['scenario']}: stable at all speeds from {low:.4g} to "
                        f"{high:.4g} m/s (linear analysis)")
         else:

@@ -202,7 +202,8 @@ def run_simulation(model: AssembledModel, speed: float, duration: float, solver:
 
 def run_batch(models: list[AssembledModel], speed: float, duration: float, solver: Any = None,
               start_distance: float | None = None,
-              shortest_wavelength: float = 3.0) -> list[SimulationOutput]:
+              shortest_wavelength: float = 3.0,
+              initial_state: np.ndarray | None = None) -> list[SimulationOutput]:
     """Run designs of one topology (same elements, different parameters) in one compiled call.
 
     Failed designs come back with ``status = "failed"`` and a reason; nothing is raised.
@@ -221,6 +222,8 @@ def run_batch(models: list[AssembledModel], speed: float, duration: float, solve
         Start of the vehicle reference on the track [m].
     shortest_wavelength : float
         Shortest track wavelength in the excitation, for the automatic time step [m].
+    initial_state : ndarray or None
+        Initial state shared by every design [SI]; default at rest.
     """
     if not models:
         return []
@@ -242,9 +245,29 @@ def run_batch(models: list[AssembledModel], speed: float, duration: float, solve
     nsteps = int(round(duration / h))
     t0 = s0 / speed
     a = ref.arrays
-    stack = {k: np.stack([m.arrays[k] for m in models]) for k in ("bod", "minv", "elf", "cof")}
+    per_design = ("bod", "minv", "elf", "cof")
+    # Everything else is shared by the compiled batch call: designs may differ only in masses,
+    # inertias, element parameters and contact parameters. A batch that varies anything else
+    # (kinematic map coefficients, attachment geometry, force tables, contact tables, track)
+    # would silently run design 0's values, so it is refused.
+    for index, m in enumerate(models[1:], start=1):
+        differing = [k for k in a if k not in per_design
+                     and not np.array_equal(np.asarray(m.arrays[k]), np.asarray(a[k]))]
+        if not np.array_equal(m.trk, ref.trk) or m.track_start != ref.track_start:
+            differing.append("track")
+        if differing:
+            raise InputError(
+                f"run_batch: design {index} differs from design 0 in {', '.join(differing)}; "
+                "a batch may vary only masses, inertias, element and contact parameters "
+                "(run such designs separately)", field="vehicle")
+    stack = {k: np.stack([m.arrays[k] for m in models]) for k in per_design}
+    x0 = np.zeros(ref.nstate) if initial_state is None else np.asarray(initial_state,
+                                                                        dtype=float).copy()
+    if x0.shape != (ref.nstate,):
+        raise InputError(f"initial state must have {ref.nstate} values, got {x0.shape}",
+                         field="initial_state")
     times, states, couts, accs, status, tstop, stored = kernels.integrate_batch(
-        np.zeros(ref.nstate), t0, h, nsteps, decim, float(speed), stack["bod"], a["tmap"],
+        x0, t0, h, nsteps, decim, float(speed), stack["bod"], a["tmap"],
         a["pmap"], stack["minv"], a["eli"], stack["elf"], a["ftab"], a["ftab_n"], a["coi"],
         stack["cof"], a["stoff"], a["bst"], *_lin(a), a["acc"], ref.trk, ref.track_start,
         ref.track_step, ref.ndof, limit)

@@ -38,6 +38,31 @@ FORMAT_VERSION = 1
 SIMULATION_FILETYPE = "bogie.simulation"
 
 
+def check_output_path(path: str | Path) -> Path:
+    """Check that a result file can be written at ``path`` (before a long computation).
+
+    Raises
+    ------
+    InputError
+        If ``path`` is a folder, or its folder cannot be created or written.
+    """
+    from bogie_cli.errors import InputError
+
+    path = Path(path)
+    if path.is_dir():
+        raise InputError("the output path is a folder; give a file name such as run.h5.",
+                         file=str(path), field="output")
+    folder = path.parent if str(path.parent) else Path(".")
+    try:
+        folder.mkdir(parents=True, exist_ok=True)
+    except OSError as error:
+        raise InputError(f"cannot create the output folder ({error.strerror}).", file=str(path),
+                         field="output") from None
+    if not os.access(folder, os.W_OK):
+        raise InputError("the output folder is not writable.", file=str(path), field="output")
+    return path
+
+
 @contextlib.contextmanager
 def atomic_h5(path: str | Path, copy_existing: bool = False) -> Iterator[h5py.File]:
     """Open an HDF5 file for writing that appears under ``path`` only if the block succeeds.
@@ -50,9 +75,8 @@ def atomic_h5(path: str | Path, copy_existing: bool = False) -> Iterator[h5py.Fi
         Start from a copy of the existing file and amend it (for post-processors that add a
         group); the original is replaced only on success, so on failure it is as before.
     """
-    path = Path(path)
+    path = check_output_path(path)
     folder = path.parent if str(path.parent) else Path(".")
-    folder.mkdir(parents=True, exist_ok=True)
     handle, temporary = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=folder)
     os.close(handle)
     try:

@@ -65,3 +65,9 @@ def test_bad_override_path(tmp_path, bogie):
                          "vehicle.primary.lateral.dampingg=1.0")
     assert code == 2
     assert "dampingg" in err
+
+
+def test_output_path_that_is_a_folder_fails_before_the_run(tmp_path, bogie):
+    code, _, err = bogie("simulate", SCENARIOS / "default.yaml", "-o", tmp_path)
+    assert code == 2
+    assert "folder" in err and "output" in err

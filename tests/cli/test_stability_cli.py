@@ -58,3 +58,13 @@ def test_stable_model_reports_no_critical_speed(bogie):
     result = json.loads(out)
     assert result["stable_in_range"] is True
     assert result["critical_speed"] is None
+
+
+def test_free_wheelset_is_unstable_from_the_lowest_speed(bogie):
+    # A free conical wheelset with linear creep has no restoring springs: its kinematic mode is
+    # (weakly) unstable at any speed, so there is no critical speed to report in the range.
+    code, out, err = bogie("stability", SCENARIOS / "benchmarks" / "free_wheelset.yaml", "--json")
+    assert code == 0, err
+    result = json.loads(out)
+    assert result["unstable_at_lowest_speed"] is True
+    assert result["critical_speed"] is None and result["stable_in_range"] is False

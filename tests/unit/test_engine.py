@@ -98,13 +98,31 @@ def test_divergence_returns_failed_status_or_raises():
 
 
 def test_batch_equals_single_runs():
-    designs = [assemble(restrained_wheelset(lateral_stiffness=k)) for k in (1e6, 2e6, 4e6)]
+    # Designs differ in a spring and in a creep coefficient (a contact parameter); started
+    # off-centre so that each design's own parameters shape its response.
+    designs = [assemble(restrained_wheelset(lateral_stiffness=k, f22=f))
+               for k, f in ((1e6, 10e6), (2e6, 6e6), (4e6, 14e6))]
     x0 = np.zeros(designs[0].nstate)
-    batch = run_batch(designs, 30.0, 0.5, start_distance=0.0)
+    x0[0] = 1e-3
+    batch = run_batch(designs, 30.0, 0.5, start_distance=0.0, initial_state=x0)
+    finals = []
     for model, result in zip(designs, batch, strict=True):
         single = run_simulation(model, 30.0, 0.5, start_distance=0.0, initial_state=x0)
         np.testing.assert_array_equal(result.displacement, single.displacement)
         assert result.status == "ok"
+        finals.append(result.displacement[-1, 0])
+    assert len(set(finals)) == 3  # the designs really ran with their own parameters
+
+
+def test_batch_refuses_designs_it_cannot_vary():
+    first = assemble(restrained_wheelset())
+    other_track = first.with_track(first.trk + 1e-3, first.track_start, first.track_step)
+    with pytest.raises(InputError, match="differs from design 0 in track"):
+        run_batch([first, other_track], 30.0, 0.1, start_distance=0.0)
+    # the conicity sets the dependent roll (thesis Eq. 1) in the kinematic map
+    other_cone = assemble(restrained_wheelset(conicity=0.1))
+    with pytest.raises(InputError, match="tmap"):
+        run_batch([first, other_cone], 30.0, 0.1, start_distance=0.0)
 
 
 def test_model_a_has_a_finite_linear_critical_speed(model_a):
