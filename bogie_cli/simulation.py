@@ -222,7 +222,9 @@ def compute_metrics(output: Any, loaded: LoadedScenario) -> tuple[dict[str, Metr
     if output.carbody_acceleration.shape[1] > 0:
         try:
             add("comfort", comfort_metrics(output.carbody_acceleration[keep], sample_rate,
-                                           list(output.carbody_points)))
+                                           list(output.carbody_points),
+                                           block_duration=post.comfort.block_duration,
+                                           percentile=post.comfort.percentile))
         except RecordTooShort as error:
             skipped["comfort"] = str(error)
     else:
@@ -240,7 +242,8 @@ def compute_metrics(output: Any, loaded: LoadedScenario) -> tuple[dict[str, Metr
             float(output.static_axle_load), sample_rate,
             hunting_frequency=post.safety.hunting_frequency,
             bogie_lateral_acceleration=bogie_acc, bogie_mass=bogie_mass,
-            alpha=1.0 if post.safety.vehicle_category == "passenger" else 0.85))
+            alpha=1.0 if post.safety.vehicle_category == "passenger" else 0.85,
+            cutoff=post.safety.low_pass_frequency))
     except RecordTooShort as error:
         skipped["safety"] = str(error)
     try:
@@ -522,9 +525,24 @@ def scenario_critical_speed(
     }
 
 
-def _stored_output(h5: Any) -> Any:
-    """The time histories of a result file, shaped like ``SimulationOutput`` for the metrics."""
+def _stored_output(h5: Any, path: str | Path) -> Any:
+    """The time histories of a result file, shaped like ``SimulationOutput`` for the metrics.
+
+    Raises
+    ------
+    ResultFileError
+        If the file lacks what the post-processors need (a file of another writer).
+    """
     from types import SimpleNamespace
+
+    from bogie_cli.errors import ResultFileError
+
+    required = ["time", "distance", "contact"]
+    missing = [name for name in required if name not in h5]
+    missing += [f"attribute {key}" for key in ("speed", "static_axle_load") if key not in h5.attrs]
+    if missing:
+        raise ResultFileError(f"the file lacks {', '.join(missing)}, which the post-processors "
+                              "need (was it written by bogie simulate?).", file=str(path))
 
     wheelsets = sorted(h5["contact"].keys(), key=lambda name: int(name.split("_")[-1])) \
         if "contact" in h5 else []
@@ -585,7 +603,7 @@ def postprocess_file(path: str | Path, overrides: Mapping[str, Any] | None = Non
             raise InputError("the run did not complete (status failed): nothing to "
                              "post-process.", file=str(path), field="status")
         document = yaml.safe_load(h5["scenario"][()].decode("utf-8"))
-        output = _stored_output(h5)
+        output = _stored_output(h5, path)
     document = apply_overrides(document, overrides, file=str(path))
     config = validate_model(ScenarioConfig, document, file=path, prefix="")
     loaded = LoadedScenario(config=config, document=document, source=Path(path),
@@ -597,5 +615,9 @@ def postprocess_file(path: str | Path, overrides: Mapping[str, Any] | None = Non
                 del h5[f"metrics/{group}"]
         write_metrics(h5, metrics)
         h5.attrs["post_settings"] = yaml.safe_dump(config.post.model_dump(mode="json"))
+        if skipped:
+            h5.attrs["skipped_metrics"] = "; ".join(f"{k}: {v}" for k, v in skipped.items())
+        elif "skipped_metrics" in h5.attrs:
+            del h5.attrs["skipped_metrics"]
     return {"metrics": {name: float(m.value) for name, m in metrics.items()},
             "skipped": skipped}

@@ -185,7 +185,8 @@ def iso2631_weighted_rms(acceleration: np.ndarray, sample_rate: float, direction
     return weighted_rms(acceleration, sample_rate, name, filter_method)
 
 
-def _block_p95(weighted: np.ndarray, sample_rate: float, block_duration: float) -> np.ndarray:
+def _block_p95(weighted: np.ndarray, sample_rate: float, block_duration: float,
+               percentile: float = 95.0) -> np.ndarray:
     n_block = int(round(block_duration * sample_rate))
     n_blocks = weighted.shape[0] // n_block
     if n_blocks < 1:
@@ -194,12 +195,12 @@ def _block_p95(weighted: np.ndarray, sample_rate: float, block_duration: float) 
             f"least one {block_duration:g} s block", field="floor_acceleration")
     blocks = weighted[: n_blocks * n_block].reshape((n_blocks, n_block) + weighted.shape[1:])
     block_rms = np.sqrt(np.mean(blocks**2, axis=1))
-    return np.percentile(block_rms, 95.0, axis=0)
+    return np.percentile(block_rms, percentile, axis=0)
 
 
 def nmv_simplified(floor_acceleration: np.ndarray, sample_rate: float,
                    block_duration: float = NMV_BLOCK_DURATION,
-                   filter_method: str = "fft") -> np.ndarray:
+                   filter_method: str = "fft", percentile: float = 95.0) -> np.ndarray:
     """EN 12299 mean comfort, simplified method, thesis Eq. 4.
 
     N_MV = 6 sqrt(a_XP95^2 + a_YP95^2 + a_ZP95^2) with Wd (thesis Wad) on x and y and Wb
@@ -219,6 +220,8 @@ def nmv_simplified(floor_acceleration: np.ndarray, sample_rate: float,
         Length of the rms blocks [s].
     filter_method : {"fft", "iir"}
         Realisation of the weighting filters [-].
+    percentile : float
+        Percentile of the block rms values (95 in EN 12299) [%].
 
     Returns
     -------
@@ -236,11 +239,11 @@ def nmv_simplified(floor_acceleration: np.ndarray, sample_rate: float,
     if a.shape[0] < n_block:
         _block_p95(a[:, :, 0], sample_rate, block_duration)  # raises RecordTooShort
     p95_x = _block_p95(apply_weighting(a[:, :, 0], sample_rate, "Wd", filter_method),
-                       sample_rate, block_duration)
+                       sample_rate, block_duration, percentile)
     p95_y = _block_p95(apply_weighting(a[:, :, 1], sample_rate, "Wd", filter_method),
-                       sample_rate, block_duration)
+                       sample_rate, block_duration, percentile)
     p95_z = _block_p95(apply_weighting(a[:, :, 2], sample_rate, "Wb", filter_method),
-                       sample_rate, block_duration)
+                       sample_rate, block_duration, percentile)
     return 6.0 * np.sqrt(p95_x**2 + p95_y**2 + p95_z**2)
 
 
@@ -276,7 +279,9 @@ def _metric(values: np.ndarray, names: list[str], units: str, method: str,
 
 def comfort_metrics(floor_acceleration: np.ndarray, sample_rate: float,
                     point_names: list[str] | None = None,
-                    filter_method: str = "fft") -> dict[str, Metric]:
+                    filter_method: str = "fft",
+                    block_duration: float = NMV_BLOCK_DURATION,
+                    percentile: float = 95.0) -> dict[str, Metric]:
     """All comfort metrics of the thesis for a set of carbody floor points.
 
     Parameters
@@ -289,6 +294,10 @@ def comfort_metrics(floor_acceleration: np.ndarray, sample_rate: float,
         One name per point; default ``point0``, ``point1``, ... [-].
     filter_method : {"fft", "iir"}
         Realisation of the weighting filters [-].
+    block_duration : float
+        Length of the EN 12299 N_MV rms blocks (5 s in the standard) [s].
+    percentile : float
+        Percentile of the block rms values for N_MV (95 in the standard) [%].
 
     Returns
     -------
@@ -312,7 +321,8 @@ def comfort_metrics(floor_acceleration: np.ndarray, sample_rate: float,
         raise InputError(f"{len(names)} point names given for {n_points} floor points",
                          field="point_names")
     lat, vert = a[:, :, 1], a[:, :, 2]
-    nmv = nmv_simplified(a, sample_rate, filter_method=filter_method)
+    nmv = nmv_simplified(a, sample_rate, block_duration=block_duration,
+                         filter_method=filter_method, percentile=percentile)
     return {
         "rms_lateral": _metric(rms(lat), names, "m/s^2", "RMS of the lateral floor acceleration "
                                "over the record (thesis Eq. 2)"),
@@ -329,6 +339,7 @@ def comfort_metrics(floor_acceleration: np.ndarray, sample_rate: float,
                                                          filter_method), names, "m/s^2",
                                     "ISO 2631-1 basic method, Wk-weighted RMS over the record"),
         "nmv": _metric(nmv, names, "1", "EN 12299 N_MV, simplified method (thesis Eq. 4), Wd on "
-                       "x and y, Wb on z, 5 s RMS blocks, 95th percentile",
+                       f"x and y, Wb on z, {block_duration:g} s RMS blocks, "
+                       f"{percentile:g}th percentile",
                        classification=comfort_class(float(np.max(nmv)))),
     }

@@ -387,7 +387,8 @@ def safety_metrics(distance: np.ndarray, lateral_force: np.ndarray, vertical_for
                    static_axle_load: float, sample_rate: float,
                    hunting_frequency: float | None = None,
                    bogie_lateral_acceleration: np.ndarray | None = None,
-                   bogie_mass: float | None = None, alpha: float = 1.0) -> dict[str, Metric]:
+                   bogie_mass: float | None = None, alpha: float = 1.0,
+                   cutoff: float = LOWPASS_CUTOFF) -> dict[str, Metric]:
     """All EN 14363 safety metrics of the thesis (Eq. 6-12).
 
     Parameters
@@ -411,6 +412,8 @@ def safety_metrics(distance: np.ndarray, lateral_force: np.ndarray, vertical_for
         Bogie mass for the simplified-method limits; required with the acceleration [kg].
     alpha : float
         Prud'homme factor K1: 1 passenger, 0.85 freight ([U]) [1].
+    cutoff : float
+        Low-pass cut-off of the track shift force and Y/Q signals (20 Hz in EN 14363) [Hz].
 
     Returns
     -------
@@ -435,13 +438,14 @@ def safety_metrics(distance: np.ndarray, lateral_force: np.ndarray, vertical_for
     axles = [f"wheelset{i}" for i in range(y.shape[1])]
     wheels = [f"wheelset{i}_{side}" for i in range(y.shape[1]) for side in ("left", "right")]
     tsf_limit = float(prudhomme_limit(static_axle_load, alpha))
-    tsf, tsf_axle = track_shift_force(distance, y, sample_rate)
+    tsf, tsf_axle = track_shift_force(distance, y, sample_rate, cutoff)
     stab, stab_axle, f0 = stability_rms(distance, y, sample_rate, hunting_frequency)
-    yq, yq_wheel = derailment_quotient(distance, y, vertical_force, sample_rate)
+    yq, yq_wheel = derailment_quotient(distance, y, vertical_force, sample_rate, cutoff)
     p0_kn = static_axle_load / KN
     metrics = {
         "track_shift_force": Metric(
-            tsf, "N", "EN 14363 (sum Y)_2m: Y_left + Y_right, 20 Hz low-pass, 2 m sliding mean "
+            tsf, "N", f"EN 14363 (sum Y)_2m: Y_left + Y_right, {cutoff:g} Hz low-pass, 2 m "
+            "sliding mean "
             "every 0.5 m, max(|0.15 %|, |99.85 %|) percentile, maximum over axles (thesis Eq. 8)",
             limit=tsf_limit, per_point=dict(zip(axles, map(float, tsf_axle), strict=True))),
         "track_shift_force_limit": Metric(

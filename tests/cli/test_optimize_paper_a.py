@@ -21,14 +21,6 @@ ROOT = Path(__file__).resolve().parents[2]
 STUDIES = ROOT / "scenarios" / "studies"
 
 
-def _evaluator_available() -> bool:
-    try:
-        from bogie_cli.simulation import evaluate_scenario_metrics  # noqa: F401
-    except ImportError:
-        return False
-    return (ROOT / "scenarios" / "vehicles" / "manchester_passenger.yaml").exists()
-
-
 @pytest.mark.parametrize("name", ["paper_a_dampers.yaml", "paper_a_dampers_ci.yaml"])
 def test_paper_a_studies_load_and_paths_exist(name):
     study = load_optimize_study(STUDIES / name)
@@ -36,8 +28,6 @@ def test_paper_a_studies_load_and_paths_exist(name):
                                                   "secondary_lateral_damping"]
     assert [o.metric for o in study.objectives] == ["comfort.nmv", "safety.track_shift_force"]
     assert {t.metric: t.max for t in study.thresholds}["safety.derailment_quotient"] == 0.8
-    if not _evaluator_available():
-        pytest.skip("scenario layer not available")
     from bogie_cli.config.scenario import load_scenario
 
     for scenario in study.scenarios:
@@ -48,7 +38,6 @@ def test_paper_a_studies_load_and_paths_exist(name):
         assert loaded.config.vehicle.root.secondary.lateral.damping == study.variables[1].upper
 
 
-@pytest.mark.skipif(not _evaluator_available(), reason="model-A evaluator not available")
 def test_paper_a_ci_one_generation_matches_direct_evaluation(tmp_path):
     from bogie_cli.simulation import evaluate_scenario_metrics
 
@@ -84,7 +73,6 @@ def test_paper_a_ci_one_generation_matches_direct_evaluation(tmp_path):
 
 
 @pytest.mark.slow
-@pytest.mark.skipif(not _evaluator_available(), reason="model-A evaluator not available")
 def test_paper_a_ci_study_runs_on_two_processes(tmp_path):
     from bogie_cli.studies.runner import JobRunner
 

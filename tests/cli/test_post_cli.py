@@ -17,7 +17,7 @@ def stored_run(tmp_path_factory):
     out = tmp_path_factory.mktemp("post") / "run.h5"
     with pytest.raises(SystemExit) as stop:
         run(["simulate", str(SCENARIOS / "default.yaml"), "-o", str(out), "--set",
-             "distance=500", "--set", "post.settle_distance=50", "--quiet"])
+             "distance=800", "--set", "post.settle_distance=50", "--quiet"])
     assert stop.value.code == 0
     return out
 
@@ -41,14 +41,19 @@ def test_post_settings_change_the_metrics_only(stored_run, tmp_path, bogie):
     copy = tmp_path / "copy.h5"
     shutil.copyfile(stored_run, copy)
     before = _metrics(bogie, copy)
-    code, out, err = bogie("post", copy, "--set", "post.settle_distance=150",
-                           "--set", "post.wear.wear_coefficient=2e-4", "--json")
+    code, _, err = bogie("post", copy, "--set", "post.settle_distance=150")
     assert code == 0, err
-    after = _metrics(bogie, copy)
-    assert after["comfort.nmv"] != before["comfort.nmv"]
-    # Archard volume is linear in k (thesis Eq. 13); the settle distance also shortens it.
-    assert after["wear.archard_volume"] < 2.0 * before["wear.archard_volume"]
-    assert after["safety.track_shift_force_limit"] == before["safety.track_shift_force_limit"]
+    settled = _metrics(bogie, copy)
+    assert settled["comfort.nmv"] != before["comfort.nmv"]
+    assert settled["safety.track_shift_force_limit"] == before["safety.track_shift_force_limit"]
+    code, _, err = bogie("post", copy, "--set", "post.settle_distance=150",
+                         "--set", "post.wear.wear_coefficient=2e-4")
+    assert code == 0, err
+    doubled = _metrics(bogie, copy)
+    # Archard's law (thesis Eq. 13) is linear in k: twice the default 1e-4 doubles the volume.
+    assert doubled["wear.archard_volume"] == pytest.approx(2.0 * settled["wear.archard_volume"],
+                                                           rel=1e-12)
+    assert doubled["comfort.nmv"] == settled["comfort.nmv"]
 
 
 def test_post_refuses_simulation_settings_and_keeps_the_file(stored_run, tmp_path, bogie):
@@ -59,3 +64,32 @@ def test_post_refuses_simulation_settings_and_keeps_the_file(stored_run, tmp_pat
     assert code == 2
     assert "post." in err
     assert copy.read_bytes() == before
+
+
+def test_every_post_setting_reaches_its_metric(stored_run, tmp_path, bogie):
+    # Each post setting of the schema must change what it names (none may be accepted and then
+    # ignored): EN 12299 block length and percentile, EN 14363 low-pass cut-off.
+    copy = tmp_path / "copy.h5"
+    shutil.copyfile(stored_run, copy)
+    base = _metrics(bogie, copy)
+    for setting, metric in (("post.comfort.block_duration=2.5", "comfort.nmv"),
+                            ("post.comfort.percentile=50", "comfort.nmv"),
+                            ("post.safety.low_pass_frequency=5", "safety.track_shift_force")):
+        shutil.copyfile(stored_run, copy)
+        code, _, err = bogie("post", copy, "--set", setting)
+        assert code == 0, err
+        assert _metrics(bogie, copy)[metric] != base[metric], setting
+
+
+def test_post_on_a_file_without_wheel_forces_is_a_clear_error(tmp_path, bogie):
+    import numpy as np
+
+    from bogie_cli.io.wear_results import write_motion_file
+
+    path = tmp_path / "motion.h5"
+    n = 50
+    write_motion_file(path, np.arange(n) / 100.0, 30.0, np.zeros((1, n, 12)),
+                      np.zeros((1, n, 6)), "name: x\n")
+    code, _, err = bogie("post", path)
+    assert code == 2
+    assert "motion.h5" in err and "lacks" in err

@@ -43,15 +43,16 @@ def test_normal_force_is_hertz_of_the_penetration():
     # Cylinder r0 on a crown of radius R pressed delta = 0.1 mm: gap A x^2 + B y^2 with
     # A = 1/(2 r0), B = 1/(2 R) (cylinder straight laterally; Johnson 1985, Sect. 4.2). The
     # force N must be the one whose Hertz approach
-    # is delta (contact.hertz, E* = G/(1-nu) for identical steels): 1e-9 relative (the
-    # approach law is N = K delta^1.5 with K from the same module).
+    # is delta (contact.hertz, E* = G/(1-nu) for identical steels). Tolerance 1e-7 relative:
+    # the pipeline takes the curvature sums from the fitted profile splines, which reproduce
+    # 1/(2 r0) and 1/(2 R) only to about 1e-8 (the numba and scipy Hertz kernels themselves
+    # agree to 1e-9, tests/unit/test_hertz_kernels.py).
     t, result = _run(0.0)
     a = {k: v[0][:, 0] for k, v in result.arrays.items() if v[0].ndim == 4}
     normal = a["normal_force"]
     assert np.all(a["in_contact"][:, :, 0])
     n_force = normal[0, 0, 0]
     approach = hertz_contact(0.5 / R0, 0.5 / CROWN, n_force, G / (1.0 - NU))[2]
-    # (numba Hertz kernel in the pipeline vs scipy reference: ~1e-8 apart; tolerance 1e-7)
     assert approach == pytest.approx(1.0e-4, rel=1e-7)
     np.testing.assert_allclose(normal[:, :, 0], n_force, rtol=1e-12)  # both wheels, all t
     assert np.all(normal[:, :, 1] == 0.0)  # convex pair: a single contact per wheel
@@ -124,6 +125,6 @@ def test_stored_normal_force_replaces_hertz():
     np.testing.assert_allclose(normal, 50.0e3, rtol=1e-12)
     a_semi = result.arrays["semi_axis_x"][0][0, 0, 0, 0]
     expected = hertz_contact(0.5 / R0, 0.5 / CROWN, 50.0e3, G / (1.0 - NU))[0]
-    # The pipeline uses the numba kernel (AGM elliptic integrals, bisection to 1e-13 on the
-    # axis ratio); the reference is the scipy version: they agree to ~1e-8, tolerance 1e-7.
+    # Tolerance 1e-7: the pipeline's curvature sums come from the fitted profile splines
+    # (about 1e-8 from the analytic 1/(2 r0), 1/(2 R)); the Hertz kernels agree to 1e-9.
     assert a_semi == pytest.approx(float(expected), rel=1e-7)
