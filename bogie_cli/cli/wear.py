@@ -13,10 +13,14 @@ def register(app: typer.Typer) -> None:
     @app.command("wear")
     def wear(
         result: Path = typer.Argument(..., help="Simulation result file (amended atomically)."),
-        friction: float = typer.Option(0.3, "--friction", help="Coefficient of friction [-]."),
+        friction: float = typer.Option(
+            None, "--friction",
+            help="Coefficient of friction [-] (default: the vehicle's friction_coefficient)."),
         wear_coefficient: float = typer.Option(
-            1.0e-4, "--wear-coefficient", help="Archard wear coefficient k [-]."),
-        hardness: float = typer.Option(2.6e9, "--hardness", help="Hardness H [Pa]."),
+            None, "--wear-coefficient",
+            help="Archard wear coefficient k [-] (default: the scenario's post.wear)."),
+        hardness: float = typer.Option(
+            None, "--hardness", help="Hardness H [Pa] (default: the scenario's post.wear)."),
         grid: tuple[int, int] = typer.Option((20, 20), "--grid",
                                              help="FASTSIM discretisation NX NY [-]."),
         wheel_profile: Path | None = typer.Option(None, "--wheel-profile",
@@ -31,11 +35,15 @@ def register(app: typer.Typer) -> None:
         """Contact search, Hertz, FASTSIM and wear indices at every stored sample."""
         import time as _time
 
-        from bogie_cli.contact.wear_pipeline import WearSettings
-        from bogie_cli.io.wear_results import postprocess_wear_file
+        from bogie_cli.io.wear_results import (
+            postprocess_wear_file,
+            read_stored_motion,
+            settings_from_scenario,
+        )
 
-        settings = WearSettings(friction=friction, wear_coefficient=wear_coefficient,
-                                hardness=hardness, grid=tuple(grid))
+        settings = settings_from_scenario(read_stored_motion(result).scenario,
+                                          friction=friction, wear_coefficient=wear_coefficient,
+                                          hardness=hardness, grid=tuple(grid))
         start = _time.perf_counter()
         out = postprocess_wear_file(result, wheel_profile, rail_profile, inclination, settings,
                                     normal_force)

@@ -279,7 +279,7 @@ def geometry_from_scenario(scenario: dict, base: Path, wheel_profile=None, rail_
 
 def compute_wear(motion: StoredMotion, geometry: WearGeometry,
                  settings: WearSettings | None = None,
-                 normal_force: str = "hertz") -> WearPipelineResult:
+                 normal_force: str = "hertz", settle_distance: float = 0.0) -> WearPipelineResult:
     """Profiles -> search setup -> pipeline -> metrics.
 
     Parameters
@@ -358,12 +358,17 @@ def compute_wear(motion: StoredMotion, geometry: WearGeometry,
     result = run_wear_pipeline(motion.time, motion.speed, motion.states, motion.track, wheel,
                                rail, track, settings, stored)
     result.metrics = wear_metrics_from_arrays(motion.time, motion.speed, result.arrays,
-                                              settings)
+                                              settings, settle_distance)
     return result
 
 
-def wear_metrics_from_arrays(time, speed, arrays, settings: WearSettings) -> dict:
+def wear_metrics_from_arrays(time, speed, arrays, settings: WearSettings,
+                             settle_distance: float = 0.0) -> dict:
     """Gamma_w (thesis Eq. 16), dissipated energy and Archard volume (Eq. 13) via ``post.wear``.
+
+    The metrics (not the stored histories) leave out the first ``settle_distance`` [m] of the
+    run, like the simulation's own metrics (scenario ``post.settle_distance``), so that
+    ``wear.*`` and ``wear_ecfa.*`` cover the same stretch of track.
 
     Parameters
     ----------
@@ -381,7 +386,14 @@ def wear_metrics_from_arrays(time, speed, arrays, settings: WearSettings) -> dic
     dict
         ``name -> (value, units, method)``.
     """
-    get = {k: v[0] for k, v in arrays.items()}
+    time = np.asarray(time, dtype=float)
+    keep = speed * (time - time[0]) >= settle_distance
+    if np.count_nonzero(keep) < 2:
+        raise InputError(f"the run is shorter than the settle distance {settle_distance:g} m.",
+                         field="post.settle_distance")
+    time = time[keep]
+    get = {k: v[0][keep] for k, v in arrays.items()
+           if getattr(v[0], "ndim", 0) >= 1 and v[0].shape[0] == keep.shape[0]}
     per_contact = wear_number(get["creep_force_longitudinal"], get["creep_force_lateral"],
                               get["spin_moment"], get["creepage_longitudinal"],
                               get["creepage_lateral"], get["creepage_spin"])
@@ -468,6 +480,22 @@ def write_wear_results(path: str | Path, result: WearPipelineResult, geometry: W
             write_metric(h5, f"{METRIC_GROUP}.{name}", value, units, method)
 
 
+def settings_from_scenario(scenario: dict, **overrides) -> WearSettings:
+    """Wear settings of the run: friction from ``vehicle.contact.friction_coefficient``, k and H
+    from ``post.wear``, each replaced by an explicit (non-None) keyword override."""
+    contact = ((scenario.get("vehicle") or {}).get("contact") or {})
+    wear = ((scenario.get("post") or {}).get("wear") or {})
+    defaults = WearSettings()
+    values = {
+        "friction": contact.get("friction_coefficient", defaults.friction),
+        "wear_coefficient": wear.get("wear_coefficient", defaults.wear_coefficient),
+        "hardness": wear.get("hardness", defaults.hardness),
+    }
+    values.update({k: v for k, v in overrides.items() if v is not None})
+    return WearSettings(**{key: float(value) if key != "grid" else tuple(value)
+                           for key, value in values.items()})
+
+
 def postprocess_wear_file(path: str | Path, wheel_profile=None, rail_profile=None,
                           inclination=None, settings: WearSettings | None = None,
                           normal_force: str = "hertz") -> WearPipelineResult:
@@ -492,12 +520,19 @@ def postprocess_wear_file(path: str | Path, wheel_profile=None, rail_profile=Non
         What was written.
     """
     path = Path(path)
-    settings = settings or WearSettings()
-    settings.check()
+    with open_result(path, "bogie.simulation") as h5:
+        status = str(h5.attrs.get("status", "ok"))
+    if status != "ok":
+        raise InputError("the run did not complete (status failed): nothing to post-process.",
+                         file=str(path), field="status")
     motion = read_stored_motion(path)
+    settings = settings or settings_from_scenario(motion.scenario)
+    settings.check()
+    post = motion.scenario.get("post") or {}
+    settle = float(post.get("settle_distance", 0.0) or 0.0)
     geometry = geometry_from_scenario(motion.scenario, path.parent, wheel_profile,
                                       rail_profile, inclination)
-    result = compute_wear(motion, geometry, settings, normal_force)
+    result = compute_wear(motion, geometry, settings, normal_force, settle)
     write_wear_results(path, result, geometry, settings, motion.assumed_zero)
     return result
 

@@ -157,3 +157,34 @@ def test_wheelsets_without_vertical_dofs_use_rigid_contact_and_stored_forces(bog
     code, out, err = bogie("wear", path, "--wheel-profile", WHEEL, "--rail-profile", RAIL,
                            "--inclination", "none")
     assert code == 2 and "normal_force" in err
+
+
+def test_wear_settings_default_to_the_run_and_options_override():
+    from bogie_cli.io.wear_results import settings_from_scenario
+
+    scenario = {"vehicle": {"contact": {"friction_coefficient": 0.25}},
+                "post": {"wear": {"wear_coefficient": 3e-4, "hardness": 3.0e9}}}
+    settings = settings_from_scenario(scenario)
+    assert (settings.friction, settings.wear_coefficient, settings.hardness) == (0.25, 3e-4, 3e9)
+    settings = settings_from_scenario(scenario, wear_coefficient=1e-5, friction=None)
+    assert (settings.friction, settings.wear_coefficient) == (0.25, 1e-5)
+
+
+def test_wear_refuses_a_failed_run(tmp_path):
+    import h5py
+    import numpy as np
+
+    from bogie_cli.cli.main import run
+    from bogie_cli.io.wear_results import write_motion_file
+
+    path = tmp_path / "failed.h5"
+    n = 20
+    write_motion_file(path, np.arange(n) / 100.0, 30.0, np.zeros((1, n, 12)),
+                      np.zeros((1, n, 6)), "name: x\n")
+    with h5py.File(path, "a") as h5:
+        h5.attrs["status"] = "failed"
+    before = path.read_bytes()
+    with pytest.raises(SystemExit) as stop:
+        run(["wear", str(path)])
+    assert stop.value.code == 2
+    assert path.read_bytes() == before
