@@ -27,8 +27,16 @@ def test_recipe_config_matches_runner_settings():
 
 
 def test_local_cluster_workers_get_no_trim_threshold():
-    import dask
+    # In a fresh process, as the bench and a user script apply it before starting a cluster
+    # (other tests in this session have live Dask clients that touch the global config).
+    import subprocess
+    import sys
 
-    with dask.config.set(DASK_WORKER_CONFIG):
-        environ = dask.config.get("distributed.nanny.pre-spawn-environ")
-    assert environ.get("MALLOC_TRIM_THRESHOLD_") is None
+    code = ("import dask, distributed\n"
+            "from bogie_cli.studies.runner import DASK_WORKER_CONFIG\n"
+            "dask.config.set(DASK_WORKER_CONFIG)\n"
+            "environ = dask.config.get('distributed.nanny.pre-spawn-environ')\n"
+            "print(environ.get('MALLOC_TRIM_THRESHOLD_'))\n")
+    result = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
+                            check=True)
+    assert result.stdout.strip() == "None"
