@@ -622,196 +622,29 @@ def integrate(
     cdum = np.zeros((nc, 2, N_CONTACT_OUT))
     cwork = np.zeros((nc, 2, N_CONTACT_OUT))
     work = np.zeros(work_size(bod.shape[0], ndof, stoff.shape[0]))
+    # The model's arrays in the order of rhs's parameters after ``speed``.
+    model = (bod, tmap, pmap, minv, eli, elf, ftab, ftab_n, coi, cof, stoff, bst, eidx, ecoef,
+             etps, etpr, etpc, etvs, etvr, etvc, ctab, ctg, trk, start, step, ndof)
     status = ST_OK
     t = t0
     stored = 0
-    rhs(
-        t,
-        x,
-        speed,
-        bod,
-        tmap,
-        pmap,
-        minv,
-        eli,
-        elf,
-        ftab,
-        ftab_n,
-        coi,
-        cof,
-        stoff,
-        bst,
-        eidx,
-        ecoef,
-        etps,
-        etpr,
-        etpc,
-        etvs,
-        etvr,
-        etvc,
-        ctab,
-        ctg,
-        trk,
-        start,
-        step,
-        ndof,
-        k1,
-        cwork,
-        True,
-        work,
-    )
+    rhs(t, x, speed, *model, k1, cwork, True, work)
     _accelerometers(t, x, k1, speed, bod, tmap, acc, trk, start, step, ndof, accs[0])
     times[0] = t
     states[0] = x
     couts[0] = cwork
     stored = 1
     for it in range(1, nsteps + 1):
-        rhs(
-            t,
-            x,
-            speed,
-            bod,
-            tmap,
-            pmap,
-            minv,
-            eli,
-            elf,
-            ftab,
-            ftab_n,
-            coi,
-            cof,
-            stoff,
-            bst,
-            eidx,
-            ecoef,
-            etps,
-            etpr,
-            etpc,
-            etvs,
-            etvr,
-            etvc,
-            ctab,
-            ctg,
-            trk,
-            start,
-            step,
-            ndof,
-            k1,
-            cdum,
-            False,
-            work,
-        )
+        rhs(t, x, speed, *model, k1, cdum, False, work)
         for k in range(ns):
             xt[k] = x[k] + 0.5 * h * k1[k]
-        rhs(
-            t + 0.5 * h,
-            xt,
-            speed,
-            bod,
-            tmap,
-            pmap,
-            minv,
-            eli,
-            elf,
-            ftab,
-            ftab_n,
-            coi,
-            cof,
-            stoff,
-            bst,
-            eidx,
-            ecoef,
-            etps,
-            etpr,
-            etpc,
-            etvs,
-            etvr,
-            etvc,
-            ctab,
-            ctg,
-            trk,
-            start,
-            step,
-            ndof,
-            k2,
-            cdum,
-            False,
-            work,
-        )
+        rhs(t + 0.5 * h, xt, speed, *model, k2, cdum, False, work)
         for k in range(ns):
             xt[k] = x[k] + 0.5 * h * k2[k]
-        rhs(
-            t + 0.5 * h,
-            xt,
-            speed,
-            bod,
-            tmap,
-            pmap,
-            minv,
-            eli,
-            elf,
-            ftab,
-            ftab_n,
-            coi,
-            cof,
-            stoff,
-            bst,
-            eidx,
-            ecoef,
-            etps,
-            etpr,
-            etpc,
-            etvs,
-            etvr,
-            etvc,
-            ctab,
-            ctg,
-            trk,
-            start,
-            step,
-            ndof,
-            k3,
-            cdum,
-            False,
-            work,
-        )
+        rhs(t + 0.5 * h, xt, speed, *model, k3, cdum, False, work)
         for k in range(ns):
             xt[k] = x[k] + h * k3[k]
-        rhs(
-            t + h,
-            xt,
-            speed,
-            bod,
-            tmap,
-            pmap,
-            minv,
-            eli,
-            elf,
-            ftab,
-            ftab_n,
-            coi,
-            cof,
-            stoff,
-            bst,
-            eidx,
-            ecoef,
-            etps,
-            etpr,
-            etpc,
-            etvs,
-            etvr,
-            etvc,
-            ctab,
-            ctg,
-            trk,
-            start,
-            step,
-            ndof,
-            k4,
-            cdum,
-            False,
-            work,
-        )
+        rhs(t + h, xt, speed, *model, k4, cdum, False, work)
         bad = False
         for k in range(ns):
             x[k] += h / 6.0 * (k1[k] + 2.0 * k2[k] + 2.0 * k3[k] + k4[k])
@@ -822,41 +655,7 @@ def integrate(
             status = ST_NAN
             break
         if it % decim == 0:
-            ymax = rhs(
-                t,
-                x,
-                speed,
-                bod,
-                tmap,
-                pmap,
-                minv,
-                eli,
-                elf,
-                ftab,
-                ftab_n,
-                coi,
-                cof,
-                stoff,
-                bst,
-                eidx,
-                ecoef,
-                etps,
-                etpr,
-                etpc,
-                etvs,
-                etvr,
-                etvc,
-                ctab,
-                ctg,
-                trk,
-                start,
-                step,
-                ndof,
-                k1,
-                cwork,
-                True,
-                work,
-            )
+            ymax = rhs(t, x, speed, *model, k1, cwork, True, work)
             _accelerometers(t, x, k1, speed, bod, tmap, acc, trk, start, step, ndof, accs[stored])
             times[stored] = t
             states[stored] = x
@@ -909,79 +708,14 @@ def jacobian(
     cdum = np.zeros((coi.shape[0], 2, N_CONTACT_OUT))
     xp = x.copy()
     work = np.zeros(work_size(bod.shape[0], ndof, stoff.shape[0]))
+    # The model's arrays in the order of rhs's parameters after ``speed``.
+    model = (bod, tmap, pmap, minv, eli, elf, ftab, ftab_n, coi, cof, stoff, bst, eidx, ecoef,
+             etps, etpr, etpc, etvs, etvr, etvc, ctab, ctg, trk, start, step, ndof)
     for k in range(ns):
         xp[k] = x[k] + eps
-        rhs(
-            t,
-            xp,
-            speed,
-            bod,
-            tmap,
-            pmap,
-            minv,
-            eli,
-            elf,
-            ftab,
-            ftab_n,
-            coi,
-            cof,
-            stoff,
-            bst,
-            eidx,
-            ecoef,
-            etps,
-            etpr,
-            etpc,
-            etvs,
-            etvr,
-            etvc,
-            ctab,
-            ctg,
-            trk,
-            start,
-            step,
-            ndof,
-            fp,
-            cdum,
-            False,
-            work,
-        )
+        rhs(t, xp, speed, *model, fp, cdum, False, work)
         xp[k] = x[k] - eps
-        rhs(
-            t,
-            xp,
-            speed,
-            bod,
-            tmap,
-            pmap,
-            minv,
-            eli,
-            elf,
-            ftab,
-            ftab_n,
-            coi,
-            cof,
-            stoff,
-            bst,
-            eidx,
-            ecoef,
-            etps,
-            etpr,
-            etpc,
-            etvs,
-            etvr,
-            etvc,
-            ctab,
-            ctg,
-            trk,
-            start,
-            step,
-            ndof,
-            fm,
-            cdum,
-            False,
-            work,
-        )
+        rhs(t, xp, speed, *model, fm, cdum, False, work)
         xp[k] = x[k]
         for r in range(ns):
             jac[r, k] = (fp[r] - fm[r]) / (2.0 * eps)
