@@ -148,6 +148,7 @@ def main() -> None:
           f"{SPEED * 3.6:.0f} km/h, {duration:.1f} s simulated; imports {t0 - T_START:.2f} s")
     t = time.perf_counter()
     run_simulation(model, SPEED, 0.01)
+    run_simulation(model, SPEED, 0.01, SolverConfig())  # the automatic step's Jacobian kernel
     print(f"first call (compile or cache load): {time.perf_counter() - t:.2f} s")
     results = {}
     for h in (5e-4, 1e-3, 2.5e-3, 5e-3):
