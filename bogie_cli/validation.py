@@ -64,7 +64,7 @@ def validate_file(path: str | Path, overrides: dict[str, Any] | None = None) -> 
         study = load_optimize_study(path)
         return f"optimisation study with {len(study.variables)} variable(s)"
     if kind == "gsa":
-        from bogie_cli.config.gsa import load_gsa_study
+        from bogie_cli.studies.gsa import load_gsa_study
 
         study = load_gsa_study(path)
         return f"sensitivity study with {len(study.inputs)} input(s)"

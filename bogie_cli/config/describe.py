@@ -7,7 +7,7 @@ import typing
 from typing import Any
 
 import annotated_types
-from pydantic import BaseModel
+from pydantic import BaseModel, RootModel
 from pydantic_core import PydanticUndefined
 
 _BOUND_SYMBOLS = {
@@ -51,8 +51,11 @@ def describe_model(model: type[BaseModel], prefix: str = "") -> list[dict[str, A
     expanded under a ``path[<tag>]`` label.
     """
     rows: list[dict[str, Any]] = []
+    is_root_model = issubclass(model, RootModel)
     for name, field in model.model_fields.items():
-        path = f"{prefix}.{name}" if prefix else name
+        # A RootModel (e.g. the vehicle union) is transparent in YAML: its fields sit directly
+        # under the parent's path, not under "root".
+        path = prefix if is_root_model else (f"{prefix}.{name}" if prefix else name)
         extra = field.json_schema_extra if isinstance(field.json_schema_extra, dict) else {}
         bounds = []
         for item in field.metadata:
@@ -67,6 +70,11 @@ def describe_model(model: type[BaseModel], prefix: str = "") -> list[dict[str, A
         else:
             default_text = repr(default)
         models = _models_in(field.annotation)
+        if is_root_model:
+            for sub in models:
+                rows.extend(describe_model(sub, f"{path}[{_discriminator_tag(sub)}]"
+                                           if len(models) > 1 else path))
+            continue
         rows.append(
             {
                 "path": path,

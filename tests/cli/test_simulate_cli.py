@@ -100,7 +100,7 @@ def test_report_writes_plots(default_run, tmp_path, bogie):
 
 
 def test_shipped_scenarios_validate(bogie):
-    files = sorted(SCENARIOS.glob("*.yaml")) + sorted(SCENARIOS.glob("benchmarks/*.yaml"))
+    files = sorted(SCENARIOS.glob("*.yaml")) + sorted(SCENARIOS.glob("*/*.yaml"))
     assert files
     code, out, err = bogie("validate", *files)
     assert code == 0, err
@@ -120,3 +120,14 @@ def test_divergence_is_recorded_not_fatal(tmp_path):
         assert h5.attrs["status"] == "failed"
         assert "exceeded" in h5.attrs["message"] or "NaN" in h5.attrs["message"]
     assert [p.name for p in tmp_path.iterdir()] == ["diverged.h5"]  # no temporary left
+
+
+def test_schema_lists_fields_with_units_and_bounds(bogie):
+    code, out, err = bogie("schema", "scenario")
+    assert code == 0, err
+    assert "vehicle[model_a].carbody.mass: float [kg] = 32000.0  (> 0)" in out
+    assert "speed: float [m/s] = (required)  (> 0)" in out
+    assert ".root" not in out  # the vehicle union is transparent in YAML paths
+    for name in ("vehicle", "track", "solver", "optimize", "gsa"):
+        code, out, err = bogie("schema", name)
+        assert code == 0 and out.strip(), (name, err)
