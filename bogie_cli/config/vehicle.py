@@ -143,6 +143,12 @@ class ContactConfig(StrictModel):
         23.0e3, units="N m", ge=0, description="Kalker coefficient f23")
     creep_coefficient_spin: float = quantity(277.0, units="N m^2", ge=0,
                                              description="Kalker coefficient f33")
+    contact_angle: float | None = quantity(
+        None, units="rad", ge=0.0, lt=1.4,
+        description="Contact angle of the centred wheelset for conical contact; null gives a "
+        "true cone, atan(conicity) (11.3 deg at 0.2). A worn-in or S1002 tread contact is at "
+        "about 0.03-0.05 rad; the angle sets the spin creepage sin(angle)/r0 and so the spin "
+        "share of the wear number, while the gravitational stiffness follows the roll")
     gravitational_stiffness: bool = Field(
         True, description="Include the lateral components of the normal forces")
     spin_creep: bool = Field(True, description="Include spin creepage")

@@ -33,6 +33,7 @@ def contact_parameters(contact: Any, rail_half_distance: float = 0.75) -> Contac
         hertz_coefficient=contact.hertz_coefficient,
         normal_damping=contact.normal_damping,
         rail_half_distance=rail_half_distance,
+        contact_angle=contact.contact_angle,
     )
 
 

@@ -7,6 +7,7 @@ documented in ``engine.kernels``.
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -90,6 +91,8 @@ class ContactParameters:
         Viscous damping of the elastic normal contact per wheel [N s/m].
     rail_half_distance : float
         Half the rail-centre distance, converts cross level to roll [m].
+    contact_angle : float or None
+        Contact angle of the centred wheelset; None gives a true cone, atan(conicity) [rad].
     """
 
     rolling_radius: float = 0.46
@@ -109,6 +112,7 @@ class ContactParameters:
     hertz_coefficient: float = 9.19e10
     normal_damping: float = 1.0e5
     rail_half_distance: float = 0.75
+    contact_angle: float | None = None
 
 
 @dataclass
@@ -254,12 +258,14 @@ class Topology:
         row[C_QS] = static_wheel_load
         row[C_CH] = params.hertz_coefficient
         row[C_CN] = params.normal_damping
-        cos_cone = 1.0 / np.sqrt(1.0 + params.conicity**2)
+        angle = (math.atan(params.conicity) if params.contact_angle is None
+                 else float(params.contact_angle))
+        cos_cone = math.cos(angle)
         row[C_DELTA0] = (static_wheel_load / cos_cone / params.hertz_coefficient) ** (2.0 / 3.0)
         row[C_PX] = longitudinal_offset
         row[C_BRAIL] = params.rail_half_distance
         row[C_SHARE] = share
-        row[C_SCONE] = params.conicity * cos_cone
+        row[C_SCONE] = math.sin(angle)
         row[C_CCONE] = cos_cone
         self.cof.append(row)
         self.contact_names.append(name)

@@ -38,6 +38,12 @@ vehicle:
     creep_coefficient_lateral: 12.6e6
     creep_coefficient_spin_lateral: 23.0e3
     creep_coefficient_spin: 277.0
+    # Contact angle: null (default) is a true cone, atan(conicity) = 0.197 rad, whose spin
+    # creepage sin(angle)/r0 = 0.43 1/m gives each wheel an f23 spin force of about 10 kN and
+    # dominates wear.energy_rms. S1002 on UIC60 1:40 touches at 0.024 rad when centred (the
+    # contact table of scenarios/vehicles/single_wheelset_s1002.yaml); set it for an
+    # equivalent cone closer to the real profiles:
+    # contact_angle: 0.024   # [rad]
     gravitational_stiffness: true
     spin_creep: true
     flange: {clearance: 0.0075, stiffness: 2.0e7}
