@@ -16,14 +16,15 @@ def summarize_file(path: str | Path) -> dict[str, Any]:
     """
     with open_result(path) as h5:
         filetype = str(h5.attrs["filetype"])
-    if filetype == "bogie.optimize":
-        from bogie_cli.studies.optimize import summarize_optimize_study
-
-        return summarize_optimize_study(path)
-    if filetype == "bogie.gsa" or filetype.startswith("bogie.gsa"):
-        from bogie_cli.studies.gsa import summarize_gsa
-
-        return summarize_gsa(path)
+    if filetype == "bogie.optimize" or filetype.startswith("bogie.gsa"):
+        if filetype == "bogie.optimize":
+            from bogie_cli.studies.optimize import summarize_optimize_study as summarize
+        else:
+            from bogie_cli.studies.gsa import summarize_gsa as summarize
+        summary = summarize(path)
+        summary.setdefault("file", str(path))
+        summary.setdefault("filetype", filetype)
+        return summary
     with open_result(path) as h5:
         metrics = read_metrics(h5)
         summary: dict[str, Any] = {
