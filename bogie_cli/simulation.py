@@ -20,6 +20,19 @@ from bogie_cli.config.scenario import LoadedScenario, load_scenario
 from bogie_cli.errors import InputError, SimulationDiverged
 from bogie_cli.post.common import Metric, RecordTooShort
 
+__all__ = [
+    "RunOutcome",
+    "build_model",
+    "compute_metrics",
+    "contact_table_for",
+    "evaluate_scenario_metrics",
+    "postprocess_file",
+    "run_scenario",
+    "scenario_critical_speed",
+    "simulate_to_file",
+    "write_result",
+]
+
 #: Margin of track sampled behind the last and ahead of the first body [m].
 TRACK_MARGIN = 10.0
 
@@ -459,16 +472,6 @@ def evaluate_scenario_metrics(
     return values
 
 
-__all__ = [
-    "InputError",
-    "RunOutcome",
-    "build_model",
-    "compute_metrics",
-    "evaluate_scenario_metrics",
-    "run_scenario",
-    "simulate_to_file",
-    "write_result",
-]
 
 
 def scenario_critical_speed(
