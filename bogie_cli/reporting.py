@@ -33,14 +33,11 @@ def _wheelset_names(h5) -> list[str]:
     return sorted(h5["contact"].keys(), key=lambda name: int(name.split("_")[-1]))
 
 
-def _sliding_mean_over_distance(distance: np.ndarray, signal: np.ndarray, window: float):
-    """Sliding mean over a distance window (for display; metrics use ``post.safety``)."""
-    if distance.size < 2:
-        return distance, signal
-    step = float(np.median(np.diff(distance)))
-    width = max(1, int(round(window / step)))
-    kernel = np.ones(width) / width
-    return distance, np.convolve(signal, kernel, mode="same")
+def _two_metre_mean(distance: np.ndarray, signal: np.ndarray):
+    """The EN 14363 2 m sliding mean in 0.5 m steps (``post.common``), as the metrics use it."""
+    from bogie_cli.post.common import sliding_mean
+
+    return sliding_mean(distance, signal, 2.0, 0.5)
 
 
 def plot_simulation(path: str | Path, out_dir: str | Path) -> list[Path]:
@@ -124,14 +121,14 @@ def plot_simulation(path: str | Path, out_dir: str | Path) -> list[Path]:
             fig, axes = plt.subplots(2, 1, figsize=(10, 6), sharex=True)
             for name in wheelsets:
                 total = sum(h5[f"contact/{name}/{side}/lateral_force"][()] for side in SIDES)
-                _, smooth = _sliding_mean_over_distance(distance, total, 2.0)
-                axes[0].plot(distance, 1e-3 * smooth, lw=0.7, label=name)
+                centres, smooth = _two_metre_mean(distance, total)
+                axes[0].plot(centres, 1e-3 * smooth, lw=0.7, label=name)
                 for side in SIDES:
                     group = h5[f"contact/{name}/{side}"]
                     ratio = group["lateral_force"][()] / np.maximum(group["vertical_force"][()],
                                                                     1.0)
-                    _, smooth_ratio = _sliding_mean_over_distance(distance, ratio, 2.0)
-                    axes[1].plot(distance, smooth_ratio, lw=0.6, label=f"{name} {side}")
+                    centres, smooth_ratio = _two_metre_mean(distance, ratio)
+                    axes[1].plot(centres, smooth_ratio, lw=0.6, label=f"{name} {side}")
             limit = limits.get("safety.track_shift_force")
             if limit is None:
                 limit = metrics.get("safety.track_shift_force_limit")

@@ -227,10 +227,7 @@ class Alignment:
         distance : array_like
             Track distances [m].
         """
-        s, i, L, t, before, after = self._locate(distance)
-        k0, k1 = self.curvature_start[i], self.curvature_end[i]
-        kappa = k0 + (k1 - k0) * np.clip(t / L, 0.0, 1.0)
-        return np.where(before | after, 0.0, kappa)
+        return self._ramp(self.curvature_start, self.curvature_end, distance)
 
     def superelevation(self, distance: np.ndarray | float) -> np.ndarray:
         """Height of the left rail above the right rail from cant (0 beyond the sections) [m].
@@ -240,10 +237,13 @@ class Alignment:
         distance : array_like
             Track distances [m].
         """
-        s, i, L, t, before, after = self._locate(distance)
-        e0, e1 = self.superelevation_start[i], self.superelevation_end[i]
-        e = e0 + (e1 - e0) * np.clip(t / L, 0.0, 1.0)
-        return np.where(before | after, 0.0, e)
+        return self._ramp(self.superelevation_start, self.superelevation_end, distance)
+
+    def _ramp(self, start: np.ndarray, end: np.ndarray, distance) -> np.ndarray:
+        """Per-section linear ramp from ``start`` to ``end``, 0 beyond the sections."""
+        _, i, length, t, before, after = self._locate(distance)
+        value = start[i] + (end[i] - start[i]) * np.clip(t / length, 0.0, 1.0)
+        return np.where(before | after, 0.0, value)
 
     def cant_angle(self, distance: np.ndarray | float) -> np.ndarray:
         """Roll of the track plane, right-hand positive (left rail up), ``arcsin(e / b)`` [rad].
