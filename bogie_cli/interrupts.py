@@ -108,7 +108,7 @@ def cleanup_on_signals() -> Iterator[None]:
     Blocks nest; the previous handler is restored when the outermost one ends. In a thread
     other than the main thread (where Python cannot install handlers) the block runs unchanged.
     """
-    global _depth, _saved_unraisablehook
+    global _depth, _saved_unraisablehook, _announced
     if threading.current_thread() is not threading.main_thread():
         yield
         return
@@ -129,6 +129,9 @@ def cleanup_on_signals() -> Iterator[None]:
             signal.signal(signal.SIGTERM, _saved.pop(signal.SIGTERM))  # type: ignore[arg-type]
             sys.unraisablehook = _saved_unraisablehook or sys.__unraisablehook__
             _saved_unraisablehook = None
+            # A later block in the same process (an in-process caller running several
+            # commands) announces its own termination again.
+            _announced = False
 
 
 def die_with_parent(parent: int | None = None) -> None:

@@ -58,3 +58,23 @@ def test_other_unraisable_exceptions_still_reported():
                             timeout=60)
     assert result.returncode == 0
     assert "a finaliser's own error" in result.stderr
+
+
+def test_each_block_announces_its_own_termination():
+    # An in-process caller (a test, a notebook) may run several commands: the second SIGTERM,
+    # in a later block, is announced too (the flag only suppresses re-deliveries of one signal).
+    script = textwrap.dedent("""
+        import signal
+        from bogie_cli.interrupts import Terminated, cleanup_on_signals
+
+        for _ in range(2):
+            try:
+                with cleanup_on_signals():
+                    signal.raise_signal(signal.SIGTERM)
+            except Terminated:
+                pass
+    """)
+    result = subprocess.run([sys.executable, "-c", script], capture_output=True, text=True,
+                            timeout=60)
+    assert result.returncode == 0, result.stderr
+    assert result.stderr.count("bogie: terminated by SIGTERM") == 2
