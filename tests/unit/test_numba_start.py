@@ -80,3 +80,36 @@ def test_blas_functions_still_compile_and_import_scipy_linalg_on_demand():
         print("scipy.linalg" in sys.modules)
     """)
     assert out == "True"
+
+
+def test_cached_kernels_load_without_the_registries_and_a_later_compile_loads_them():
+    # A kernel from the on-disk cache runs with numba's lowering registries never imported
+    # (the 0.33 s start-up skipped); its results equal the uncompiled Python function's
+    # (exact: integer arithmetic). A function compiled afterwards in the same process gets the
+    # full registries from the compiler's own refresh, still without scipy.linalg.
+    out = _run("""
+        import sys
+        import numba
+        import numpy as np
+        from bogie_cli.numba_start import registries_loaded, start_numba
+
+        start_numba()
+        from bogie_cli.engine import kernels
+
+        sizes = (9, 26, 14)
+        got = kernels.work_size(*sizes)
+        assert got == kernels.work_size.py_func(*sizes), got
+        hits = sum(kernels.work_size.stats.cache_hits.values())
+        loaded_after_cache = registries_loaded()
+
+        @numba.njit
+        def scaled(x):
+            return 2.0 * x.sum()
+
+        assert scaled(np.arange(4.0)) == 12.0
+        print(hits, loaded_after_cache, registries_loaded(), "scipy.linalg" in sys.modules)
+    """)
+    hits, after_cache, after_compile, linalg = out.split()
+    if hits == "0":
+        pytest.skip("kernels.work_size was not in the numba cache (compiled here instead)")
+    assert (after_cache, after_compile, linalg) == ("False", "True", "False")
