@@ -10,6 +10,7 @@ functions still raise, so a library user gets the reason as an ``InputError``.
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 import numpy as np
@@ -99,7 +100,10 @@ def as_array(x: object, name: str, ndim: int | None = None, last: int | None = N
     if last is not None and arr.shape[-1] != last:
         raise InputError(f"{name} must have length {last} along its last axis, got shape "
                          f"{arr.shape}", field=name)
-    if not np.all(np.isfinite(arr)):
+    # A sum is finite only when every term is (and the sum of finite values does not
+    # overflow); the element-wise check runs only then, with no temporary array otherwise.
+    if not (arr.size == 0 or math.isfinite(float(np.sum(arr)))) \
+            and not np.all(np.isfinite(arr)):
         raise InputError(f"{name} contains NaN or infinite values", field=name)
     return arr
 
@@ -219,10 +223,10 @@ def tail_percentile(values: np.ndarray, percentile: float, two_sided: bool) -> n
     numpy.ndarray
         Shape ``values.shape[1:]`` [unit of ``values``].
     """
-    upper = np.percentile(values, percentile, axis=0)
     if not two_sided:
-        return upper
-    lower = np.percentile(values, 100.0 - percentile, axis=0)
+        return np.percentile(values, percentile, axis=0)
+    # Both tails from one partition of the samples (bitwise the two separate calls' values).
+    lower, upper = np.percentile(values, [100.0 - percentile, percentile], axis=0)
     return np.maximum(np.abs(upper), np.abs(lower))
 
 
@@ -260,13 +264,18 @@ def welch_psd(x: np.ndarray, sample_rate: float, segment: int) -> tuple[np.ndarr
     step = seg - seg // 2
     starts = np.arange(0, n - seg + 1, step)
     window = 0.5 - 0.5 * np.cos(2.0 * np.pi * np.arange(seg) / seg)
-    shape = (-1,) + (1,) * (arr.ndim - 1)
-    total = None
-    for start in starts:
-        piece = arr[start:start + seg]
-        piece = (piece - piece.mean(axis=0)) * window.reshape(shape)
-        power = np.abs(np.fft.rfft(piece, axis=0)) ** 2
-        total = power if total is None else total + power
+    # Every segment in one FFT call (one call per segment was most of the hunting-frequency
+    # estimate's cost); the segments' powers are then added in segment order as before, so the
+    # PSD is bitwise the one of the loop.
+    flat = arr.reshape(n, -1)
+    windows = np.lib.stride_tricks.sliding_window_view(flat, seg, axis=0)
+    pieces = np.moveaxis(windows[::step][:starts.size], 2, 1)  # a view: (segment, time, channel)
+    pieces = (pieces - pieces.mean(axis=1, keepdims=True)) * window[None, :, None]
+    power = np.abs(np.fft.rfft(pieces, axis=1)) ** 2
+    total = power[0].copy()
+    for later in power[1:]:
+        total += later
+    total = total.reshape((total.shape[0],) + arr.shape[1:])
     psd = total / (starts.size * sample_rate * np.sum(window**2))
     if seg % 2 == 0:
         psd[1:-1] *= 2.0
