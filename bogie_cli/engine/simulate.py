@@ -251,19 +251,24 @@ def _output(model: AssembledModel, speed: float, s0: float, t0: float, times, st
     names = topo.accelerometer_names
     car_idx = [i for i, nm in enumerate(names) if nm.startswith("carbody")]
     bog_idx = [i for i, nm in enumerate(names) if nm.startswith("bogie")]
-    c = couts[:n]
+    # One transposing copy of every contact output, field first: each field below is then a
+    # C-contiguous view of it. A strided copy per field (eleven or seventeen of them, each
+    # reading the whole interleaved buffer) cost 7 ms of a 2 km model A run, this one 2 ms;
+    # the values are the same bits (issue 10 item 4).
+    c = np.ascontiguousarray(np.moveaxis(couts[:n], -1, 0))
+    e = np.ascontiguousarray(np.moveaxis(eouts[:n], -1, 0))
     # Two-point contact outputs exist only for the elastic real-profile contact (models B/C).
     coi = model.arrays["coi"]
     two_point = coi.shape[0] > 0 and bool(np.any(coi[:, 1] == CM_ELASTIC_TABLE))
     patch = {}
     if two_point:
         patch = dict(
-            second_patch_normal_force=c[..., O_N2].copy(),
-            flange_patch_normal_force=c[..., O_FL_N].copy(),
-            flange_patch_lateral_force=c[..., O_FL_Y].copy(),
-            flange_patch_vertical_force=c[..., O_FL_Q].copy(),
-            flange_patch_contact_angle=c[..., O_FL_ANGLE].copy(),
-            flange_patch_longitudinal_creep_force=c[..., O_FL_FX].copy())
+            second_patch_normal_force=c[O_N2],
+            flange_patch_normal_force=c[O_FL_N],
+            flange_patch_lateral_force=c[O_FL_Y],
+            flange_patch_vertical_force=c[O_FL_Q],
+            flange_patch_contact_angle=c[O_FL_ANGLE],
+            flange_patch_longitudinal_creep_force=c[O_FL_FX])
     return SimulationOutput(
         **patch,
         time=times[:n] - t0,
@@ -275,16 +280,16 @@ def _output(model: AssembledModel, speed: float, s0: float, t0: float, times, st
         carbody_acceleration=accs[:n][:, car_idx, :],
         carbody_points=[names[i] for i in car_idx],
         bogie_lateral_acceleration=accs[:n][:, bog_idx, 1],
-        lateral_force=c[..., O_Y].copy(),
-        vertical_force=c[..., O_Q].copy(),
-        longitudinal_creep_force=c[..., O_FX].copy(),
-        lateral_creep_force=c[..., O_FY].copy(),
-        spin_moment=c[..., O_MZ].copy(),
-        longitudinal_creepage=c[..., O_XIX].copy(),
-        lateral_creepage=c[..., O_XIY].copy(),
-        spin_creepage=c[..., O_SPIN].copy(),
-        normal_force=c[..., O_N].copy(),
-        wheel_rail_lateral_displacement=c[..., O_YREL].copy(),
+        lateral_force=c[O_Y],
+        vertical_force=c[O_Q],
+        longitudinal_creep_force=c[O_FX],
+        lateral_creep_force=c[O_FY],
+        spin_moment=c[O_MZ],
+        longitudinal_creepage=c[O_XIX],
+        lateral_creepage=c[O_XIY],
+        spin_creepage=c[O_SPIN],
+        normal_force=c[O_N],
+        wheel_rail_lateral_displacement=c[O_YREL],
         wheelset_names=list(topo.contact_names),
         static_axle_load=float(topo.static_axle_load),
         total_mass=float(topo.total_mass),
@@ -293,9 +298,9 @@ def _output(model: AssembledModel, speed: float, s0: float, t0: float, times, st
         reason=reason,
         internal_states=states[:n, 2 * ndof:].copy(),
         element_names=list(topo.element_names),
-        element_force=eouts[:n, :, 0].copy(),
-        element_deflection=eouts[:n, :, 1].copy(),
-        normal_approach=c[..., O_APPROACH].copy(),
+        element_force=e[0],
+        element_deflection=e[1],
+        normal_approach=c[O_APPROACH],
     )
 
 
