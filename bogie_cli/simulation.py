@@ -311,6 +311,13 @@ def compute_metrics(output: Any, loaded: LoadedScenario) -> tuple[dict[str, Metr
     post = config.post
     sample_rate = float(config.solver.output_rate)
     keep = output.distance >= output.distance[0] + post.settle_distance
+    if keep.size and np.all(np.diff(output.distance) > 0.0):
+        # Along increasing distance the kept samples are a tail: a slice gives views, where the
+        # mask copied every history the metrics read (4 ms of a 2 km model A run).
+        # The accelerations are strided (accelerometer axis outermost): they are still copied,
+        # C-ordered as the mask gave them, since the order of the sums in the metrics follows
+        # the layout (the values stay bitwise those of the masked copies).
+        keep = slice(int(np.argmax(keep)) if keep[-1] else keep.size, None)
     metrics: dict[str, Metric] = {}
     skipped: dict[str, str] = {}
 
@@ -331,20 +338,20 @@ def compute_metrics(output: Any, loaded: LoadedScenario) -> tuple[dict[str, Metr
             else:
                 metrics[f"{group}.{name}"] = entry
 
-    if np.count_nonzero(keep) < 2:
+    if output.distance[keep].size < 2:
         return metrics, {"all": "the run is shorter than the settle distance"}
     has_carbody = output.carbody_acceleration.shape[1] > 0
+    carbody = np.ascontiguousarray(output.carbody_acceleration[keep]) if has_carbody else None
     if has_carbody:
-        add("comfort", comfort_metrics, output.carbody_acceleration[keep], sample_rate,
-            list(output.carbody_points), block_duration=post.comfort.block_duration,
-            percentile=post.comfort.percentile)
+        add("comfort", comfort_metrics, carbody, sample_rate, list(output.carbody_points),
+            block_duration=post.comfort.block_duration, percentile=post.comfort.percentile)
     else:
         skipped["comfort"] = "the model has no car body"
     bogie_mass = None
     bogie_acc = None
     bogie_points = None
     if output.bogie_lateral_acceleration.shape[1] > 0:
-        bogie_acc = output.bogie_lateral_acceleration[keep]
+        bogie_acc = np.ascontiguousarray(output.bogie_lateral_acceleration[keep])
         bogie_points = getattr(output, "bogie_points", None)
         # m+ of the simplified stability limit (12 - m+/5) is the bogie mass [t] (REFERENCES 7,
         # [U]): frame and its two wheelsets, not the frame alone.
@@ -356,7 +363,7 @@ def compute_metrics(output: Any, loaded: LoadedScenario) -> tuple[dict[str, Metr
         bogie_lateral_acceleration=bogie_acc, bogie_mass=bogie_mass,
         alpha=1.0 if post.safety.vehicle_category == "passenger" else 0.85,
         cutoff=post.safety.low_pass_frequency, bogie_points=bogie_points,
-        carbody_acceleration=output.carbody_acceleration[keep] if has_carbody else None,
+        carbody_acceleration=carbody,
         carbody_points=list(output.carbody_points) if has_carbody else None)
     if not has_carbody:
         skipped.update({f"safety.{name}": "the model has no car body" for name in CARBODY_METRICS})
