@@ -16,7 +16,7 @@ import numpy as np
 
 from bogie_cli.errors import InputError
 from bogie_cli.post.common import Metric, RecordTooShort, as_array, welch_psd
-from bogie_cli.post.filters import apply_weighting, sperling_magnitude
+from bogie_cli.post.filters import apply_weighting, sharing_spectra, sperling_magnitude
 
 __all__ = [
     "rms",
@@ -318,6 +318,13 @@ def comfort_metrics(floor_acceleration: np.ndarray, sample_rate: float,
     if len(names) != n_points:
         raise InputError(f"{len(names)} point names given for {n_points} floor points",
                          field="point_names")
+    # Each direction is weighted three times (N_MV, Sperling, ISO 2631): one spectrum each.
+    with sharing_spectra():
+        return _comfort_values(a, names, sample_rate, filter_method, block_duration, percentile)
+
+
+def _comfort_values(a: np.ndarray, names: list[str], sample_rate: float, filter_method: str,
+                    block_duration: float, percentile: float) -> dict[str, Metric]:
     lat, vert = a[:, :, 1], a[:, :, 2]
     nmv = nmv_simplified(a, sample_rate, block_duration=block_duration,
                          filter_method=filter_method, percentile=percentile)

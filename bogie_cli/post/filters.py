@@ -31,8 +31,9 @@ magnitude on ``p = j f`` (expand ``|N(jf)|^2`` and ``|D(jf)|^2``); it is stable 
 
 from __future__ import annotations
 
+import contextlib
 import math
-from collections.abc import Callable
+from collections.abc import Callable, Iterator
 from dataclasses import dataclass
 from typing import Any
 
@@ -59,7 +60,35 @@ def _designed(key: tuple, compute: Callable[[], Any]) -> Any:
         _DESIGNS[key] = value
     return value
 
+#: Memos of the active :func:`sharing_spectra` blocks (innermost last).
+_SHARED: list[dict] = []
+
+
+@contextlib.contextmanager
+def sharing_spectra() -> Iterator[None]:
+    """Within this block, a record weighted several times is transformed once.
+
+    The comfort metrics weight each floor direction three times (EN 12299 N_MV, Sperling,
+    ISO 2631; Wd on the lateral record twice): inside the block :func:`apply_weighting` keeps
+    the spectrum of each padded record and each weighted signal, keyed by the record's memory
+    (address, shape, strides) and every other input, and returns them again, read-only. The
+    memo holds the records themselves, so no address is reused by another array while it
+    lives; it is dropped when the block ends. The values are those of separate calls, bitwise.
+    The records must not be changed inside the block.
+    """
+    _SHARED.append({})
+    try:
+        yield
+    finally:
+        _SHARED.pop()
+
+
+def _memory_key(arr: np.ndarray) -> tuple:
+    return (arr.__array_interface__["data"][0], arr.shape, arr.strides, arr.dtype.str)
+
+
 __all__ = [
+    "sharing_spectra",
     "Weighting",
     "WEIGHTINGS",
     "get_weighting",
@@ -425,7 +454,20 @@ def apply_weighting(x: np.ndarray, sample_rate: float, name: str,
     if method not in ("fft", "iir"):
         raise InputError(f"filter method must be 'fft' or 'iir', got '{method}'", field="method")
     _check_sample_rate(sample_rate, minimum_sample_rate(name), f"weighting {name}")
+    memo = _SHARED[-1] if _SHARED else None
+    record = _memory_key(arr) if memo is not None else None
+    key = ("weighted", record, float(sample_rate), name, method, id(WEIGHTINGS.get(name)))
+    if memo is not None and key in memo:
+        return memo[key][1]
     n_pad = int(min(arr.shape[0] - 1, round(_START_PAD_DURATION * sample_rate)))
+    if method == "fft":
+        weighted = _fft_weighting(np.concatenate([2.0 * arr[:1] - arr[n_pad:0:-1], arr], axis=0),
+                                  sample_rate, name,
+                                  None if memo is None else (memo, arr, record, n_pad))[n_pad:]
+        if memo is not None:
+            weighted.setflags(write=False)
+            memo[key] = (arr, weighted)
+        return weighted
     padded = np.concatenate([2.0 * arr[:1] - arr[n_pad:0:-1], arr], axis=0)
     if method == "iir":
         from scipy import signal  # lazily, as in _bilinear_section
@@ -435,14 +477,22 @@ def apply_weighting(x: np.ndarray, sample_rate: float, name: str,
         zi = zi.reshape(zi.shape + (1,) * (arr.ndim - 1)) * padded[0][None, None, ...]
         y, _ = signal.sosfilt(sos, padded, axis=0, zi=zi)
         return y[n_pad:]
-    return _fft_weighting(padded, sample_rate, name)[n_pad:]
+    raise AssertionError(method)  # checked above
 
 
-def _fft_weighting(arr: np.ndarray, sample_rate: float, name: str) -> np.ndarray:
+def _fft_weighting(arr: np.ndarray, sample_rate: float, name: str,
+                   shared: tuple | None = None) -> np.ndarray:
     n = arr.shape[0]
     n_fft = int(2 ** math.ceil(math.log2(n + int(30.0 * sample_rate))))
     offset = arr[0]
-    spectrum = np.fft.rfft(arr - offset, n=n_fft, axis=0)
+    # The padded record's spectrum, once per record inside sharing_spectra (its key: the
+    # unpadded record, the padding, the transform length).
+    key = None if shared is None else ("spectrum", shared[2], shared[3], n_fft)
+    spectrum = shared[0][key][1] if shared is not None and key in shared[0] else None
+    if spectrum is None:
+        spectrum = np.fft.rfft(arr - offset, n=n_fft, axis=0)
+        if shared is not None:
+            shared[0][key] = (shared[1], spectrum)
     weighting = id(WEIGHTINGS.get(name))  # a weighting registered again is designed again
     h = _designed(("analog", name, weighting, n_fft, sample_rate),
                   lambda: analog_response(name, np.fft.rfftfreq(n_fft, d=1.0 / sample_rate)))
