@@ -777,7 +777,7 @@ def _write_output(h5, output: Any, tables: Any, model: Any) -> None:
 def _write_elements(h5, output: Any, topology: Any) -> None:
     """Force and deflection (stroke) of every suspension element under its name (issue 9: size
     a damper, check a bump stop): ``elements/<name>/force`` and ``.../deflection``."""
-    from bogie_cli.io.hdf5 import write_dataset
+    from bogie_cli.io.hdf5 import write_dataset, write_text_attributes
     from bogie_cli.vehicle.codes import E_ROTATIONAL
 
     group = h5.require_group("elements")
@@ -788,8 +788,9 @@ def _write_elements(h5, output: Any, topology: Any) -> None:
         row = topology.eli[index]
         rotational = row[0] == E_ROTATIONAL or (row[3] >= 3 and row[3] <= 5)
         element = group.require_group(name)
-        element.attrs["body_i"] = topology.body_names[row[1]]
-        element.attrs["body_j"] = topology.body_names[row[2]] if row[2] >= 0 else "track"
+        write_text_attributes(element, {
+            "body_i": str(topology.body_names[row[1]]),
+            "body_j": str(topology.body_names[row[2]]) if row[2] >= 0 else "track"})
         write_dataset(element, "force", output.element_force[:, index],
                       "N m" if rotational else "N", f"force of element {name}")
         write_dataset(element, "deflection", output.element_deflection[:, index],

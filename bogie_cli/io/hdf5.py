@@ -520,6 +520,39 @@ def write_text(h5: h5py.File | h5py.Group, name: str, text: str) -> None:
     dataset.attrs["sha256"] = hashlib.sha256(text.encode("utf-8")).hexdigest()
 
 
+#: Variable-length UTF-8 text, as h5py stores a ``str`` attribute (file and memory types).
+_TEXT_DTYPE = h5py.string_dtype("utf-8")
+_TEXT_FILE_TYPE = h5py.h5t.py_create(_TEXT_DTYPE, logical=True)
+_TEXT_MEMORY_TYPE = h5py.h5t.py_create(_TEXT_DTYPE)
+
+
+def write_text_attributes(node: h5py.Dataset | h5py.Group, texts: Mapping[str, str]) -> None:
+    """Write ``str`` attributes of a node (an attribute of the same name is replaced).
+
+    The same scalar variable-length UTF-8 attributes as ``node.attrs[name] = text``, written
+    with h5py's low-level calls: its high-level path (type guessing, an existence check, two
+    type objects per attribute) was a third of writing a result file (857 attributes of the
+    default run, bench/startup.py).
+    """
+    space = h5py.h5s.create_simple(())
+    for name, text in texts.items():
+        encoded = name.encode("utf-8")
+        if h5py.h5a.exists(node.id, encoded):  # replaced, as attrs[name] = text does
+            h5py.h5a.delete(node.id, encoded)
+        attribute = h5py.h5a.create(node.id, encoded, _TEXT_FILE_TYPE, space)
+        try:
+            attribute.write(np.array(text, dtype=_TEXT_DTYPE), mtype=_TEXT_MEMORY_TYPE)
+        finally:
+            attribute.close()
+
+
+def _file_compression(group: h5py.Group) -> str:
+    # The file's name from the object's identifier: ``group.file`` builds a File object on
+    # every call (a tenth of the write time of a result file).
+    name = h5py.h5f.get_name(group.id).decode("utf-8", "surrogateescape")
+    return _FILE_COMPRESSION.get(name, DEFAULT_COMPRESSION)
+
+
 def write_dataset(
     group: h5py.Group,
     name: str,
@@ -533,16 +566,34 @@ def write_dataset(
     With ``compress``, arrays of at least 1024 values use the compression of the file chosen in
     :func:`atomic_h5` (``solver.compression`` for simulation files; default
     :data:`DEFAULT_COMPRESSION`); the filters are deterministic, so the same data give the same
-    bytes (reproducible files apart from timestamps).
+    bytes (reproducible files apart from timestamps). Uncompressed numeric arrays are created
+    with h5py's low-level calls, with the creation properties ``group.create_dataset`` gives
+    them (no time stamps, contiguous layout): the high-level path cost as much again as the
+    data written.
     """
     array = np.asarray(data)
     kwargs: dict[str, Any] = {}
     if compress and array.ndim >= 1 and array.size >= 1024:
-        setting = _FILE_COMPRESSION.get(group.file.filename, DEFAULT_COMPRESSION)
-        kwargs = dict(COMPRESSION_OPTIONS[setting])
-    dataset = group.create_dataset(name, data=array, **kwargs)
-    dataset.attrs["units"] = units
-    dataset.attrs["description"] = description
+        kwargs = dict(COMPRESSION_OPTIONS[_file_compression(group)])
+    if (kwargs or array.dtype.kind not in "biuf" or array.ndim == 0 or "/" in name
+            or h5py.get_config().track_order):
+        dataset = group.create_dataset(name, data=array, **kwargs)
+    else:
+        # What h5py's make_new_dset does for these arguments, without its option handling.
+        array = np.ascontiguousarray(array)
+        properties = h5py.h5p.create(h5py.h5p.DATASET_CREATE)
+        properties.set_obj_track_times(False)
+        properties.set_attr_creation_order(0)
+        identifier = h5py.h5d.create(group.id, group._e(name),
+                                     h5py.h5t.py_create(array.dtype, logical=1),
+                                     h5py.h5s.create_simple(array.shape), dcpl=properties)
+        identifier.write(h5py.h5s.ALL, h5py.h5s.ALL, array)
+        dataset = h5py.Dataset(identifier)
+    if isinstance(units, str) and isinstance(description, str):
+        write_text_attributes(dataset, {"units": units, "description": description})
+    else:
+        dataset.attrs["units"] = units
+        dataset.attrs["description"] = description
     return dataset
 
 
@@ -561,8 +612,7 @@ def write_metric(
     if leaf in group:
         del group[leaf]
     dataset = group.create_dataset(leaf, data=float(value))
-    dataset.attrs["units"] = units
-    dataset.attrs["method"] = method
+    write_text_attributes(dataset, {"units": str(units), "method": str(method)})
     if limit is not None:
         dataset.attrs["limit"] = float(limit)
     for key, item in (extra or {}).items():
