@@ -402,7 +402,8 @@ TRACK_BYTES_PER_SAMPLE = 64
 SECONDS_PER_STEP = 1.2e-4
 
 
-def preflight(loaded: LoadedScenario, model: Any = None) -> dict[str, float]:
+def preflight(loaded: LoadedScenario, model: Any = None,
+              step_cache: bool = False) -> dict[str, float]:
     """Estimate a run's memory and integration steps and refuse it beyond the limits.
 
     Called before anything is allocated (without ``model``: output samples, track samples,
@@ -415,6 +416,9 @@ def preflight(loaded: LoadedScenario, model: Any = None) -> dict[str, float]:
         The validated scenario.
     model : AssembledModel, optional
         The assembled vehicle, for the automatic time step.
+    step_cache : bool
+        Read the automatic time step from the on-disk cache of :mod:`bogie_cli.io.step_cache`
+        (and store it there); the step is the same bitwise.
 
     Returns
     -------
@@ -469,11 +473,20 @@ def preflight(loaded: LoadedScenario, model: Any = None) -> dict[str, float]:
     if step is None and model is not None:
         from bogie_cli.engine.step_size import automatic_time_step
 
-        try:
+        arguments = (float(config.speed), float(solver.output_rate),
+                     shortest_wavelength(config.track))
+
+        def compute() -> float:
             with np.errstate(all="ignore"):
-                step = automatic_time_step(model, float(config.speed),
-                                           float(solver.output_rate),
-                                           shortest_wavelength(config.track))
+                return automatic_time_step(model, *arguments)
+
+        try:
+            if step_cache:
+                from bogie_cli.io.step_cache import cached_step
+
+                step = cached_step(model, *arguments, compute)
+            else:
+                step = compute()
         except (ArithmeticError, ValueError, np.linalg.LinAlgError):
             step = 0.0
         if not (math.isfinite(step) and step > 0):
@@ -594,7 +607,7 @@ def initial_state_for(loaded: LoadedScenario, model: Any, start_distance: float 
 
 
 def run_scenario(loaded: LoadedScenario, phase: Any = None,
-                 progress: np.ndarray | None = None) -> RunOutcome:
+                 progress: np.ndarray | None = None, step_cache: bool = False) -> RunOutcome:
     """Simulate a loaded scenario and post-process it (a failed run is an outcome, not raised).
 
     ``phase(name, info)``, when given, is called as each phase starts (``assembling``,
@@ -602,6 +615,8 @@ def run_scenario(loaded: LoadedScenario, phase: Any = None,
     [m/s] and ``start_time`` [s], ``post-processing``). ``progress``, a float64 array, gets
     the simulated time [s] reached after every step of the compiled loop
     (``engine.simulate.run_simulation``), for a watcher thread (``cli.progress.RunProgress``).
+    ``step_cache`` reads the automatic time step from its on-disk cache (:func:`preflight`):
+    ``bogie simulate`` does, studies (a new vehicle in every design) do not.
 
     Raises
     ------
@@ -611,15 +626,15 @@ def run_scenario(loaded: LoadedScenario, phase: Any = None,
     from bogie_cli.engine.simulate import run_simulation
     from bogie_cli.numba_start import start_numba
 
-    # Before the first compiled call of the process (preflight's automatic step): numba's
-    # start without the scipy.linalg import it does not need here (0.22 s per process).
+    # Before the first compiled call of the process (preflight's automatic step): cached
+    # kernels load without numba's registries and scipy.linalg (numba_start: 0.3 + 0.2 s).
     start_numba()
     config = loaded.config
     phase = phase or (lambda name, info: None)
     preflight(loaded)
     phase("assembling", {})
     model, tables = build_model(loaded)
-    estimate = preflight(loaded, model)
+    estimate = preflight(loaded, model, step_cache)
     # The run starts at distance 0, so at time 0 (engine.simulate: t0 = s0 / speed).
     phase("integrating", {**estimate, "duration": float(config.run_duration),
                           "speed": float(config.speed), "start_time": 0.0})
@@ -872,7 +887,7 @@ def simulate_to_file(
 
     loaded = load_scenario(scenario_path, dict(overrides or {}), seed)
     check_output_path(output_path)  # fail before the run, not after it
-    outcome = run_scenario(loaded, phase, progress)
+    outcome = run_scenario(loaded, phase, progress, step_cache=True)
     if phase is not None:
         phase("writing", {})
     write_result(output_path, loaded, outcome)
