@@ -477,8 +477,11 @@ def carbody_acceleration_metrics(carbody_acceleration: np.ndarray, sample_rate: 
     low, high = CARBODY_BAND
     band_text = describe_bandpass(low, high)
     metrics: dict[str, Metric] = {}
+    # Lateral and vertical through one zero-phase filter call (one padded record, one FFT
+    # each way): the same values as a call per direction, bitwise.
+    both = bandpass(acc[:, :, 1:3], sample_rate, low, high)
     for axis, direction in ((1, "lateral"), (2, "vertical")):
-        filtered = bandpass(acc[:, :, axis], sample_rate, low, high)
+        filtered = both[:, :, axis - 1]
         peak = tail_percentile(filtered, PERCENTILE, two_sided=True)
         rms = np.sqrt(np.mean(filtered**2, axis=0))
         metrics[f"carbody_{direction}_acceleration_max"] = Metric(
