@@ -9,11 +9,17 @@ from __future__ import annotations
 
 import importlib
 import importlib.util
+import os
 import sys
 
-import typer
+# pydantic looks for plugins (the "pydantic" entry points of every installed distribution)
+# when it builds its first validator, here typer's argument adapters: 10-17 ms of every
+# command, for plugins that bogie's schema never uses. A user's own setting is kept.
+os.environ.setdefault("PYDANTIC_DISABLE_PLUGINS", "__all__")
 
-from bogie_cli.errors import BogieError
+import typer  # noqa: E402
+
+from bogie_cli.errors import BogieError  # noqa: E402
 
 #: Command modules in ``bogie_cli.cli``, each with ``register(app)``; listed in help order.
 COMMAND_MODULES = (

@@ -100,15 +100,17 @@ def cache_directory() -> Path | None:
 
 
 def _versions() -> dict[str, str]:
-    from importlib import metadata
+    import importlib
 
     from bogie_cli import __version__
 
+    # The packages' own version attributes: the same text as their installed metadata, without
+    # importlib.metadata's scan of every installed distribution (~5 ms per package per run).
     versions = {"bogie": __version__, "numpy": np.__version__}
     for package in ("scipy", "numba"):
         try:
-            versions[package] = metadata.version(package)
-        except metadata.PackageNotFoundError:
+            versions[package] = str(importlib.import_module(package).__version__)
+        except ImportError:
             versions[package] = "absent"
     return versions
 
