@@ -5,9 +5,9 @@ method, :func:`bogie_cli.studies.runner.process_context`): a fresh interpreter, 
 study, that imports this module and then forks one worker per process slot. Importing it does
 what every spawned worker used to repeat on its own (about 1 s of CPU each): the evaluator
 modules (scenario simulation, sweep, analytic problems, the compiled-kernel module) and numba's
-lowering registries (:func:`bogie_cli.numba_start.start_numba` first, so without
-``scipy.linalg``). No kernel is loaded or run here: each worker loads the kernels its designs
-need from numba's cache, as before.
+runtime (:func:`bogie_cli.numba_start.start_numba` first, so cached kernels load without the
+lowering registries and ``scipy.linalg``). No kernel is loaded or run here: each worker loads
+the kernels its designs need from numba's cache, as before.
 
 The fork server has no threads and no open HDF5 files, which is what made plain ``fork`` of the
 study's own process unsafe (numba, the progress thread, h5py's library state); the kernels
@@ -21,12 +21,14 @@ from bogie_cli.numba_start import start_numba
 start_numba()
 
 from numba.core.registry import cpu_target  # noqa: E402
+from numba.core.runtime import rtsys  # noqa: E402
 
 import bogie_cli.engine.simulate  # noqa: E402,F401  the kernels module, not its kernels
 import bogie_cli.simulation  # noqa: E402,F401
 import bogie_cli.studies.problems  # noqa: E402,F401
 import bogie_cli.studies.sweep  # noqa: E402,F401
 
-# The first compiled call of a process (a cache load included) refreshes the target context:
-# the lowering registries are imported and installed once here instead of in every worker.
-cpu_target.target_context.refresh()
+# Loading a kernel from numba's cache needs only numba's runtime (start_numba skips the
+# registries' refresh, 0.3 s, which the compiler does itself if a worker has to compile):
+# the runtime's helpers are compiled once here instead of in every worker.
+rtsys.initialize(cpu_target.target_context)
