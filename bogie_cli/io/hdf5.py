@@ -524,20 +524,32 @@ def write_text(h5: h5py.File | h5py.Group, name: str, text: str) -> None:
 _TEXT_DTYPE = h5py.string_dtype("utf-8")
 _TEXT_FILE_TYPE = h5py.h5t.py_create(_TEXT_DTYPE, logical=True)
 _TEXT_MEMORY_TYPE = h5py.h5t.py_create(_TEXT_DTYPE)
+#: A scalar dataspace, shared: HDF5 copies a dataspace into every object created with it.
+_SCALAR_SPACE = h5py.h5s.create_simple(())
+#: Creation properties of an uncompressed dataset as ``Group.create_dataset`` sets them (no
+#: time stamps, attribute creation order not tracked); HDF5 copies them into each dataset.
+_PLAIN_DATASET = h5py.h5p.create(h5py.h5p.DATASET_CREATE)
+_PLAIN_DATASET.set_obj_track_times(False)
+_PLAIN_DATASET.set_attr_creation_order(0)
+#: File types by numpy dtype and dataspaces by shape, made once per process.
+_FILE_TYPES: dict[np.dtype, Any] = {}
+_SPACES: dict[tuple[int, ...], Any] = {}
 
 
-def write_text_attributes(node: h5py.Dataset | h5py.Group, texts: Mapping[str, str]) -> None:
-    """Write ``str`` attributes of a node (an attribute of the same name is replaced).
+def write_text_attributes(node: h5py.Dataset | h5py.Group, texts: Mapping[str, str],
+                          replace: bool = True) -> None:
+    """Write ``str`` attributes of a node (an attribute of the same name is replaced; with
+    ``replace=False`` the caller knows there is none, e.g. on a node it has just created).
 
     The same scalar variable-length UTF-8 attributes as ``node.attrs[name] = text``, written
     with h5py's low-level calls: its high-level path (type guessing, an existence check, two
     type objects per attribute) was a third of writing a result file (857 attributes of the
     default run, bench/startup.py).
     """
-    space = h5py.h5s.create_simple(())
+    space = _SCALAR_SPACE
     for name, text in texts.items():
         encoded = name.encode("utf-8")
-        if h5py.h5a.exists(node.id, encoded):  # replaced, as attrs[name] = text does
+        if replace and h5py.h5a.exists(node.id, encoded):  # as attrs[name] = text does
             h5py.h5a.delete(node.id, encoded)
         attribute = h5py.h5a.create(node.id, encoded, _TEXT_FILE_TYPE, space)
         try:
@@ -581,16 +593,21 @@ def write_dataset(
     else:
         # What h5py's make_new_dset does for these arguments, without its option handling.
         array = np.ascontiguousarray(array)
-        properties = h5py.h5p.create(h5py.h5p.DATASET_CREATE)
-        properties.set_obj_track_times(False)
-        properties.set_attr_creation_order(0)
-        identifier = h5py.h5d.create(group.id, group._e(name),
-                                     h5py.h5t.py_create(array.dtype, logical=1),
-                                     h5py.h5s.create_simple(array.shape), dcpl=properties)
+        file_type = _FILE_TYPES.get(array.dtype)
+        if file_type is None:
+            file_type = _FILE_TYPES[array.dtype] = h5py.h5t.py_create(array.dtype, logical=1)
+        space = _SPACES.get(array.shape)
+        if space is None:
+            if len(_SPACES) > 64:  # runs of many lengths in one process: keep a few
+                _SPACES.clear()
+            space = _SPACES[array.shape] = h5py.h5s.create_simple(array.shape)
+        identifier = h5py.h5d.create(group.id, group._e(name), file_type, space,
+                                     dcpl=_PLAIN_DATASET)
         identifier.write(h5py.h5s.ALL, h5py.h5s.ALL, array)
         dataset = h5py.Dataset(identifier)
     if isinstance(units, str) and isinstance(description, str):
-        write_text_attributes(dataset, {"units": units, "description": description})
+        write_text_attributes(dataset, {"units": units, "description": description},
+                              replace=False)
     else:
         dataset.attrs["units"] = units
         dataset.attrs["description"] = description
