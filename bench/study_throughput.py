@@ -19,6 +19,9 @@ Issue 10 item 4 figures (model A only; each with its baseline from the same run)
 * per-evaluation overhead outside the kernel (everything but ``kernels.integrate``), with the
   worker's reuse switched off (every design reads its files, synthesises its track and designs
   its filters, as before) and on (target: outside the kernel < 15 % of an evaluation);
+* glibc's allocator in a study process: CPU, system time and minor page faults per
+  evaluation with ``runner.tune_allocator`` (freed histories kept for the next evaluation) and
+  without it (``BOGIE_MALLOC=default``, the baseline), fresh processes alternating;
 * ``engine.simulate.run_batch`` (one compiled call for designs of one topology) against the same
   designs one by one, at one fixed time step (a batch shares its step), and whether the outputs
   are identical;
@@ -140,6 +143,56 @@ def overhead_figures(jobs: list[Job], count: int) -> None:
     outside_on = totals["on"][0] - totals["on"][1]
     print(f"  reuse on / off: evaluation x{on / off:.3f}, outside the kernel "
           f"x{outside_on / outside_off:.3f}; metrics identical: {same}")
+
+
+_ALLOCATOR_CHILD = """
+import json, os, resource, sys, time
+sys.path.insert(0, {root!r})
+import numpy as np
+sys.argv = ["bench"]
+from bench.study_throughput import _scenario_jobs
+from bogie_cli.studies.runner import run_job, tune_allocator
+jobs = _scenario_jobs({count} + 2, {distance!r}, 3)
+run_job(jobs[0]); run_job(jobs[1])
+before = resource.getrusage(resource.RUSAGE_SELF)
+cpu = [run_job(job).cpu for job in jobs[2:]]
+after = resource.getrusage(resource.RUSAGE_SELF)
+print(json.dumps({{"cpu": float(np.median(cpu)), "tuned": tune_allocator(),
+                  "sys": (after.ru_stime - before.ru_stime) / {count},
+                  "faults": (after.ru_minflt - before.ru_minflt) / {count}}}))
+"""
+
+
+def allocator_figures(distance: float, count: int, rounds: int = 2) -> None:
+    """Per-evaluation CPU with and without runner.tune_allocator, fresh processes alternating."""
+    import json
+    import os
+    import subprocess
+
+    code = _ALLOCATOR_CHILD.format(root=str(ROOT), count=count, distance=distance)
+    found: dict[str, list[dict]] = {"default": [], "tuned": []}
+    for _ in range(rounds):
+        for label in ("default", "tuned"):
+            environment = {k: v for k, v in os.environ.items() if not k.startswith("MALLOC_")}
+            environment.pop("BOGIE_MALLOC", None)
+            if label == "default":
+                environment["BOGIE_MALLOC"] = "default"
+            done = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
+                                  env=environment, cwd=ROOT, check=True)
+            found[label].append(json.loads(done.stdout.strip().splitlines()[-1]))
+    print(f"allocator of a study process ({count} designs of {distance:g} m per process, "
+          f"{rounds} fresh processes each, alternating; load average {_load()})")
+    for label, text in (("default", "glibc defaults (baseline)"),
+                        ("tuned", "runner.tune_allocator")):
+        runs = found[label]
+        print(f"  {text:26s} median CPU per evaluation "
+              f"{1e3 * np.median([r['cpu'] for r in runs]):.1f} ms, system time "
+              f"{1e3 * np.median([r['sys'] for r in runs]):.1f} ms, minor page faults "
+              f"{np.median([r['faults'] for r in runs]):.0f} (settings in force: "
+              f"{all(r['tuned'] for r in runs)})")
+    ratio = (np.median([r["cpu"] for r in found["tuned"]])
+             / np.median([r["cpu"] for r in found["default"]]))
+    print(f"  tuned / default CPU per evaluation: x{ratio:.3f}")
 
 
 def batch_figures(distance: float, count: int) -> None:
@@ -304,6 +357,8 @@ def main() -> None:
     parser.add_argument("--seed", type=int, default=1)
     parser.add_argument("--overhead-designs", type=int, default=6,
                         help="Designs of the reuse off/on overhead comparison [1].")
+    parser.add_argument("--allocator-designs", type=int, default=6,
+                        help="Designs per process of the allocator comparison (0: skip) [1].")
     parser.add_argument("--batch-designs", type=int, default=4,
                         help="Designs of the run_batch comparison (0: skip) [1].")
     parser.add_argument("--startup-designs", type=int, default=6,
@@ -322,6 +377,8 @@ def main() -> None:
         else:
             print(f"model-A evaluation ({args.distance:g} m): {probe.elapsed:.3f} s (probe)")
             overhead_figures(jobs, args.overhead_designs)
+            if args.allocator_designs:
+                allocator_figures(args.distance, args.allocator_designs)
             if args.batch_designs:
                 batch_figures(args.distance, args.batch_designs)
             if args.startup_designs:

@@ -180,6 +180,53 @@ def _evaluate(job: Job) -> Mapping[str, float]:
     raise InputError(f"unknown evaluator kind '{spec.kind}'.")
 
 
+#: glibc malloc settings of a process that runs study evaluations [bytes]. Every model A
+#: evaluation allocates and frees some 20 MB of histories (kernel outputs, their copies); with
+#: glibc's dynamic thresholds the freed top of the heap is returned to the system each time
+#: (trim threshold twice the largest freed block), so the next evaluation faults it in again:
+#: 5000 minor page faults and about 17 ms of system time per 2 km evaluation (10 % of it),
+#: measured. Blocks below the mmap threshold come from the heap, which keeps up to the trim
+#: threshold of free memory at its top: 56 faults per evaluation.
+MALLOC_MMAP_THRESHOLD = 256 * 1024**2
+MALLOC_TRIM_THRESHOLD = 512 * 1024**2
+_MALLOC_TUNED: bool | None = None
+
+
+def tune_allocator() -> bool:
+    """Keep freed memory in this process for the next evaluation (glibc ``mallopt``), once.
+
+    Called by :func:`run_job` (so in-process, in local workers and on Dask workers alike).
+    Skipped where glibc is not the allocator, where the user set ``MALLOC_MMAP_THRESHOLD_``
+    or ``MALLOC_TRIM_THRESHOLD_`` (their choice stands) or with ``BOGIE_MALLOC=default``.
+    The memory a study process holds then stays near its largest evaluation's instead of
+    being returned between evaluations. Returns whether the settings are in force.
+    """
+    global _MALLOC_TUNED
+    if _MALLOC_TUNED is not None:
+        return _MALLOC_TUNED
+    _MALLOC_TUNED = False
+    if (not sys.platform.startswith("linux") or os.environ.get("BOGIE_MALLOC") == "default"
+            or "MALLOC_MMAP_THRESHOLD_" in os.environ
+            or "MALLOC_TRIM_THRESHOLD_" in os.environ):
+        return False
+    import ctypes
+
+    try:
+        mallopt = ctypes.CDLL(None).mallopt
+    except (OSError, AttributeError):  # not glibc (musl has no mallopt)
+        return False
+    mallopt.argtypes = (ctypes.c_int, ctypes.c_int)
+    m_trim_threshold, m_mmap_threshold = -1, -3
+    # An older glibc refuses an mmap threshold above 32 MB: the largest it accepts then.
+    for threshold in (MALLOC_MMAP_THRESHOLD, 32 * 1024**2):
+        if mallopt(m_mmap_threshold, threshold):
+            break
+    else:
+        return False
+    _MALLOC_TUNED = bool(mallopt(m_trim_threshold, MALLOC_TRIM_THRESHOLD))
+    return _MALLOC_TUNED
+
+
 def run_job(job: Job) -> JobResult:
     """Run one job and classify its outcome; never raises for a failing design.
 
@@ -194,6 +241,7 @@ def run_job(job: Job) -> JobResult:
         ``ok`` with the metrics, ``failed`` (diverged, exception, NaN or non-numeric metric) with
         the reason, or ``error`` for bad input.
     """
+    tune_allocator()
     start = time.perf_counter()
     cpu_start = time.process_time()
     try:
