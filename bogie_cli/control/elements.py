@@ -22,6 +22,7 @@ import numpy as np
 
 from bogie_cli.control.dampers import D_BOUC_WEN, bouc_wen_preyield_stiffness
 from bogie_cli.control.laws import (
+    LAW_SIGNALS,
     S_AS,
     S_AU,
     S_VREL,
@@ -166,11 +167,15 @@ def apply_semi_active(topology: Any, vehicle: Any, solver: Any, seed: int,
                                      file=file, field=f"{where}.axle_boxes")
                 taken[e] = k
                 frame, lower = topology.eli[e][1], topology.eli[e][2]
+                used = LAW_SIGNALS[law_code(entry.law)]
                 sensors = []
                 for signal, source, body, quantity in _signals(entry.measure_at, frame, lower):
-                    sensors.append((signal, source, body, quantity, sensor_parameters(
-                        entry.sensor.delay, h, _noise(entry.sensor, quantity),
-                        entry.sensor.lowpass_time_constant, seed, channel)))
+                    # every signal keeps its noise channel whether the law reads it or not,
+                    # so a sensor's draws do not depend on which other signals are sampled
+                    if signal in used:
+                        sensors.append((signal, source, body, quantity, sensor_parameters(
+                            entry.sensor.delay, h, _noise(entry.sensor, quantity),
+                            entry.sensor.lowpass_time_constant, seed, channel)))
                     channel += 1
                 try:
                     topology.controlled_damper(e, MODEL_CODES[entry.damper_model], row,

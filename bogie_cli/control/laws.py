@@ -93,6 +93,22 @@ S_XS, S_VS, S_AS, S_XU, S_VU, S_AU, S_XREL, S_VREL = range(8)
 N_SIGNALS = 8
 
 
+#: The signals each law reads (its sensor rows; a signal without a row reads zero). The
+#: engine samples only these: sensing all eight for every law made the state vector of model A
+#: with eight dampers six times its DOF count and the per-step sensor work four times the
+#: needed (tests/unit/test_control_signals.py checks that no other signal moves a command).
+LAW_SIGNALS = (
+    (), (),  # passive_off, passive_on
+    (S_VS, S_VREL), (S_VU, S_VREL), (S_VS, S_VU, S_VREL),  # skyhook, groundhook, hybrid
+    (S_XS, S_VREL), (S_XU, S_VREL),  # displacement skyhook, groundhook
+    (S_XREL, S_VREL), (S_VREL,),  # relative_dv, velocity_threshold
+    (S_AS, S_VREL), (S_AU, S_VREL), (S_VS, S_AS, S_VREL),  # acceleration(_swapped), mixed
+    (S_XREL, S_VREL),  # power_driven
+    (S_VS, S_VREL), (S_VU, S_VREL), (S_VS, S_VU, S_VREL),  # skyhook, groundhook, hybrid (cont.)
+    (S_XS, S_VREL), (S_XU, S_VREL),  # displacement skyhook, groundhook (continuous)
+)
+
+
 def law_code(name: str) -> int:
     """Integer code of a law from its name in :data:`LAW_NAMES` (KeyError if unknown)."""
     return {n: i for i, n in enumerate(LAW_NAMES)}[name]
