@@ -393,6 +393,9 @@ def _bouc_wen_substep(p, s, x0, v0, x1, v1, command, h, m, mid):
     n2 = n == 2.0
     y, z, u = s[BW_Y], s[BW_Z], s[BW_U]
     xa, va = x0, v0
+    # a sub-step's end coefficients are the next one's start (the same u): computed once
+    a1, e1, f1 = _bw_coefficients(p, u)
+    i1 = 1.0 / (e1 + f1)
     for k in range(m):
         if 2 * k == m:
             mid[BW_Y], mid[BW_Z], mid[BW_U] = y, z, u
@@ -405,10 +408,8 @@ def _bouc_wen_substep(p, s, x0, v0, x1, v1, command, h, m, mid):
         # the command lag is linear: solve it exactly and use its midpoint value in the stage
         u_end = target + (u - target) * decay
         u_mid = target + (u - target) * half_decay
-        a1, e1, f1 = _bw_coefficients(p, u)
         a2, e2, f2 = _bw_coefficients(p, u_mid)
         a4, e4, f4 = _bw_coefficients(p, u_end)
-        i1 = 1.0 / (e1 + f1)
         i2 = 1.0 / (e2 + f2)
         i4 = 1.0 / (e4 + f4)
         ky1, kz1 = _bw_yz_fast(p, y, z, xa, va, a1, e1, k0, i1, n2, n)
@@ -421,6 +422,7 @@ def _bouc_wen_substep(p, s, x0, v0, x1, v1, command, h, m, mid):
         z += hs / 6.0 * (kz1 + 2.0 * kz2 + 2.0 * kz3 + kz4)
         u = u_end
         xa, va = xc, vc
+        a1, e1, f1, i1 = a4, e4, f4, i4
     s[BW_Y], s[BW_Z], s[BW_U] = y, z, u
 
 

@@ -74,6 +74,7 @@ from bogie_cli.control.layout import (
     CT_SMAP,
     CT_STATE,
     CTL_LAW,
+    N_CTL_STATES,
     SM_BODY,
     SM_QUANTITY,
     SM_SIGNAL,
@@ -1230,6 +1231,8 @@ def integrate(x0, t0, h, nsteps, decim, speed, m, ylimit, lift_distance, progres
     on = ns >= 0
     off = ns < 0
     _control_step(t0, x, np.zeros(ns), h, speed, m, work, cscr, on)
+    # the stage and update loops skip the trailing discrete controller states (zero rates)
+    nrk = _integrated_count(m, ns)
     for it in range(nsteps + 1):
         # Stages 0-3 of the step from t, then (stage 4) the update and, on an output step, the
         # recorded evaluation at the new state. Step 0 is the initial sample only.
@@ -1243,16 +1246,16 @@ def integrate(x0, t0, h, nsteps, decim, speed, m, ylimit, lift_distance, progres
                     xt[k] = x[k]
             elif stage < 3:
                 tt = t + 0.5 * h
-                for k in range(ns):
+                for k in range(nrk):
                     xt[k] = x[k] + 0.5 * h * stages[stage - 1, k]
             elif stage == 3:
                 tt = t + h
-                for k in range(ns):
+                for k in range(nrk):
                     xt[k] = x[k] + h * stages[2, k]
             else:
                 if it > 0:
                     bad = False
-                    for k in range(ns):
+                    for k in range(nrk):
                         x[k] += h / 6.0 * (stages[0, k] + 2.0 * stages[1, k]
                                            + 2.0 * stages[2, k] + stages[3, k])
                         if not math.isfinite(x[k]):
@@ -1549,6 +1552,36 @@ def _axis_acceleration(fa, b, px, py, pz, axis):
     if axis == 2:
         return fa[o + 2] + fa[o + 3] * py - fa[o + 4] * px
     return fa[o + axis]
+
+
+@njit(cache=True)
+def _integrated_count(m, ns):
+    """Number of leading states the RK4 stages and update must carry [1].
+
+    The controller and sensor states (``E_MR_DAMPER``) are discrete: :func:`_control_step`
+    sets them once per step and their rates are zero, so x + h k leaves them unchanged. When
+    they form the tail of the state vector (as ``Topology.controlled_damper`` appends them)
+    the loops stop before that tail: for model A with eight dampers they were 256 of its 308
+    states. ``xt`` still receives them with the full copies at the step start (stage 0 and
+    the recorded evaluation, which follows :func:`_control_step`).
+    """
+    ctl_i, smap_i = m.ctl_i, m.smap_i
+    ndof = m.ndof
+    if ctl_i.shape[0] == 0:
+        return ns
+    discrete = np.zeros(ns, dtype=np.bool_)
+    for c in range(ctl_i.shape[0]):
+        o = 2 * ndof + ctl_i[c, CT_STATE]
+        for k in range(N_CTL_STATES):
+            discrete[o + k] = True
+    for r in range(smap_i.shape[0]):
+        o = 2 * ndof + smap_i[r, SM_STATE]
+        for k in range(N_SENSOR_HEADER + int(m.smap_f[r, SN_DELAY_STEPS])):
+            discrete[o + k] = True
+    n = ns
+    while n > 2 * ndof and discrete[n - 1]:
+        n -= 1
+    return n
 
 
 @njit(cache=True)
