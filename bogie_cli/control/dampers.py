@@ -58,6 +58,12 @@ is within 0.07 % and 0.05 % at 1 ms. It remains for single evaluations outside a
 (a Jacobian). The viscous part c0 c1/(c0 + c1) v of the force responds to the stroke rate at
 once, as in the continuous model; the pre-yield stiffness alpha A c1/(c0 + c1)
 (:func:`bouc_wen_preyield_stiffness`) is a physical spring that the step must resolve.
+
+The compiled functions that the engine calls inside its time loop take arrays owned by their
+caller, never allocate and never return an array, so they are compiled with ``_nrt=False``, as
+the engine's right-hand side is (:mod:`bogie_cli.engine.kernels`, "Reference counts"): with
+reference counting each call paid an atomic increment and decrement per array argument, and
+eight dampers make about a hundred such calls per step. The arithmetic is unchanged.
 """
 
 from __future__ import annotations
@@ -121,7 +127,7 @@ def spencer_1997_parameters(v_max: float = 2.25) -> np.ndarray:
     return p
 
 
-@njit(cache=True)
+@njit(cache=True, _nrt=False)
 def _bw_coefficients(p, u):
     alpha = p[BW_ALPHA_A] + p[BW_ALPHA_B] * u
     c0 = p[BW_C0A] + p[BW_C0B] * u
@@ -129,13 +135,13 @@ def _bw_coefficients(p, u):
     return alpha, c0, c1
 
 
-@njit(cache=True)
+@njit(cache=True, _nrt=False)
 def _bw_ydot(p, y, z, u, x, v):
     alpha, c0, c1 = _bw_coefficients(p, u)
     return (alpha * z + c0 * v + p[BW_K0] * (x - y)) / (c0 + c1)
 
 
-@njit(cache=True)
+@njit(cache=True, _nrt=False)
 def _bw_zdot(p, z, w):
     n = p[BW_N]
     az = abs(z)
@@ -152,7 +158,7 @@ def _bw_zdot(p, z, w):
     return -p[BW_GAMMA] * abs(w) * z * zn1 - p[BW_BETA] * w * zn + p[BW_A] * w
 
 
-@njit(cache=True)
+@njit(cache=True, _nrt=False)
 def damper_force(model, params, states, stroke, stroke_rate):
     """Damper force from the internal states and the current stroke.
 
@@ -190,7 +196,7 @@ def damper_force(model, params, states, stroke, stroke_rate):
     return (params[TS_C_OFF] + (params[TS_C_ON] - params[TS_C_OFF]) * u) * stroke_rate
 
 
-@njit(cache=True)
+@njit(cache=True, _nrt=False)
 def damper_force_corrected(model, params, states, stroke, stroke_rate, stroke_error):
     """Damper force with the states corrected to first order for a stroke error.
 
@@ -257,7 +263,7 @@ def bouc_wen_preyield_stiffness(params: np.ndarray, command: float) -> float:
     return float(alpha * params[BW_A] * c1 / (c0 + c1))
 
 
-@njit(cache=True)
+@njit(cache=True, _nrt=False)
 def damper_derivative(model, params, states, stroke, stroke_rate, command, out):
     """Time derivatives of the internal states (for an explicit integrator).
 
@@ -292,7 +298,7 @@ def damper_derivative(model, params, states, stroke, stroke_rate, command, out):
         out[LAG_U] = (command - states[LAG_U]) / params[TS_TAU]
 
 
-@njit(cache=True)
+@njit(cache=True, _nrt=False)
 def _hermite(x0, v0, x1, v1, h, t):
     # cubic Hermite stroke and its derivative between the two ends of an engine step
     s = t / h
@@ -305,7 +311,7 @@ def _hermite(x0, v0, x1, v1, h, t):
     return x, v
 
 
-@njit(cache=True)
+@njit(cache=True, _nrt=False)
 def bouc_wen_substeps(params, states, stroke_rate_start, stroke_rate_end, h):
     """Number of RK4 sub-steps that keeps the stiff Bouc-Wen states stable over a step h.
 
@@ -349,20 +355,20 @@ def bouc_wen_substeps(params, states, stroke_rate_start, stroke_rate_end, h):
     return m
 
 
-@njit(cache=True)
+@njit(cache=True, _nrt=False)
 def _bw_yz(p, y, z, u, x, v):
     yd = _bw_ydot(p, y, z, u, x, v)
     return yd, _bw_zdot(p, z, v - yd)
 
 
-@njit(cache=True)
+@njit(cache=True, _nrt=False)
 def _bouc_wen_advance(p, s, x0, v0, x1, v1, command, h, mid):
     m = bouc_wen_substeps(p, s, v0, v1, h)
     m += m % 2  # even, so that the mid-step states fall on a sub-step boundary
     _bouc_wen_substep(p, s, x0, v0, x1, v1, command, h, m, mid)
 
 
-@njit(cache=True)
+@njit(cache=True, _nrt=False)
 def _bw_yz_fast(p, y, z, x, v, alpha, c0, k0, inv_c, n2, zn_pow):
     # _bw_yz with the coefficients of one command value precomputed (inv_c = 1/(c0 + c1))
     yd = (alpha * z + c0 * v + k0 * (x - y)) * inv_c
@@ -377,7 +383,7 @@ def _bw_yz_fast(p, y, z, x, v, alpha, c0, k0, inv_c, n2, zn_pow):
     return yd, -p[BW_GAMMA] * abs(w) * z * zn1 - p[BW_BETA] * w * zn + p[BW_A] * w
 
 
-@njit(cache=True)
+@njit(cache=True, _nrt=False)
 def _bouc_wen_substep(p, s, x0, v0, x1, v1, command, h, m, mid):
     # m RK4 sub-steps along the Hermite stroke; the states after m/2 of them into mid
     hs = h / m
@@ -426,7 +432,7 @@ def _bouc_wen_substep(p, s, x0, v0, x1, v1, command, h, m, mid):
     s[BW_Y], s[BW_Z], s[BW_U] = y, z, u
 
 
-@njit(cache=True)
+@njit(cache=True, _nrt=False)
 def damper_stage_force(model, params, states, stroke_start, rate_start, stroke, stroke_rate,
                        command, tau, scratch):
     """Damper force at an RK4 stage from the states advanced to the stage time along its stroke.
@@ -481,7 +487,7 @@ def damper_stage_force(model, params, states, stroke_start, rate_start, stroke, 
     return damper_force(model, params, st, stroke, stroke_rate)
 
 
-@njit(cache=True)
+@njit(cache=True, _nrt=False)
 def damper_advance(model, params, states, stroke_start, rate_start, stroke_end, rate_end,
                    command, h, mid):
     """Advance the internal states in place over one engine step (stable at h = 0.5-5 ms).
@@ -519,7 +525,7 @@ def damper_advance(model, params, states, stroke_start, rate_start, stroke_end, 
         states[LAG_U] = command + (mid[LAG_U] - command) * decay
 
 
-@njit(cache=True)
+@njit(cache=True, _nrt=False)
 def damper_initial_states(model, params, command, out):
     """Internal states at rest with a steady command (stroke and its rate zero).
 

@@ -140,12 +140,13 @@ def law_parameters(c_min: float, c_max: float, gain: float = 0.0, ratio: float =
     return p
 
 
-@njit(cache=True)
+# (the engine calls these in its time loop: no reference counting, see control.dampers)
+@njit(cache=True, _nrt=False)
 def _on(flag):
     return 1.0 if flag else 0.0
 
 
-@njit(cache=True)
+@njit(cache=True, _nrt=False)
 def _clipped(p, wanted_force, v_rel):
     # wanted damping c = F / v_rel, clipped to the damper's range, as a command in [0, 1]
     if abs(v_rel) < p[P_DEADBAND] or wanted_force * v_rel <= 0.0:
@@ -161,7 +162,7 @@ def _clipped(p, wanted_force, v_rel):
     return cmd
 
 
-@njit(cache=True)
+@njit(cache=True, _nrt=False)
 def command(law, params, signals):
     """Damper command of one law.
 

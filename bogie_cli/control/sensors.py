@@ -66,7 +66,8 @@ def sensor_state_size(params: np.ndarray) -> int:
     return N_SENSOR_HEADER + int(params[SN_DELAY_STEPS])
 
 
-@njit(cache=True)
+# (the engine calls these in its time loop: no reference counting, see control.dampers)
+@njit(cache=True, _nrt=False)
 def _splitmix64(x):
     x = x + uint64(0x9E3779B97F4A7C15)
     x = (x ^ (x >> uint64(30))) * uint64(0xBF58476D1CE4E5B9)
@@ -74,7 +75,7 @@ def _splitmix64(x):
     return x ^ (x >> uint64(31))
 
 
-@njit(cache=True)
+@njit(cache=True, _nrt=False)
 def _uniform(seed, channel, k, which):
     key = _splitmix64(uint64(seed) * uint64(0x100000001B3) + uint64(channel))
     x = _splitmix64(key ^ (uint64(k) * uint64(2) + uint64(which)))
@@ -82,7 +83,7 @@ def _uniform(seed, channel, k, which):
     return ((x >> uint64(11)) + 0.5) * (1.0 / 9007199254740992.0)
 
 
-@njit(cache=True)
+@njit(cache=True, _nrt=False)
 def standard_normal(seed, channel, k):
     """Standard normal draw number k of a (seed, channel) stream (Box-Muller) [1]."""
     u1 = _uniform(seed, channel, k, 0)
@@ -90,7 +91,7 @@ def standard_normal(seed, channel, k):
     return math.sqrt(-2.0 * math.log(u1)) * math.cos(2.0 * math.pi * u2)
 
 
-@njit(cache=True)
+@njit(cache=True, _nrt=False)
 def sensor_measure(params, state, value, h):
     """Feed one sample to a sensor and return its measured value.
 

@@ -1584,7 +1584,7 @@ def _integrated_count(m, ns):
     return n
 
 
-@njit(cache=True)
+@njit(cache=True, _nrt=False)
 def _control_step(t, x, xdot, h, speed, m, work, scratch, first):
     """Per-step update of the controlled (``E_MR_DAMPER``) elements, after the RK4 update.
 
