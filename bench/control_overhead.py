@@ -26,6 +26,7 @@ Never asserts; run as
 from __future__ import annotations
 
 import json
+import os
 import sys
 import tempfile
 import time
@@ -61,6 +62,12 @@ def _model_b(semi_active: dict | None, distance: float, time_step: float):
                           {"time_step": time_step, "seed": 1, "semi_active": semi_active})
 
 
+def _load() -> str:
+    # the machine is shared: every figure is printed with the load it was measured at
+    one, five, _ = os.getloadavg()
+    return f"load average {one:.2f} / {five:.2f}"
+
+
 def _kernel_time(path, repeats: int = 3, cpu: bool = False) -> float:
     """Best of ``repeats`` kernel runs [s]: wall time, or with ``cpu`` the process CPU time
     (less disturbed by other jobs on a shared machine; the kernel runs in one thread)."""
@@ -89,7 +96,7 @@ def overhead() -> None:
                                            "damper_model": "bouc_wen"}], 500.0), cpu=True)
     print(f"model A, 500 m at 200 km/h, h = 1 ms, CPU time: passive {passive:.3f} s, eight "
           f"Bouc-Wen MR dampers under skyhook {mr:.3f} s, ratio {mr / passive:.2f} "
-          f"(target <= 2)")
+          f"(target <= 2; {_load()})")
 
 
 def overhead_model_b(time_step: float = 1.0e-3) -> None:
@@ -99,7 +106,7 @@ def overhead_model_b(time_step: float = 1.0e-3) -> None:
                                     "damper_model": "bouc_wen"}, 500.0, time_step), cpu=True)
         print(f"model B, 500 m at 180 km/h, h = {time_step * 1e3:g} ms, CPU time: passive "
               f"{passive:.3f} s, eight Bouc-Wen MR dampers ({direction}) under skyhook "
-              f"{mr:.3f} s, ratio {mr / passive:.2f} (target <= 2)")
+              f"{mr:.3f} s, ratio {mr / passive:.2f} (target <= 2; {_load()})")
 
 
 def projection() -> None:

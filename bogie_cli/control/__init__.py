@@ -39,14 +39,16 @@ column its controller row.
 u), the stroke and stroke rate at the start of the step, the held command, and the damper
 force and absorbed power at the last step end; then one state row per sensor (header and the
 delay ring buffer). All are discrete: the right-hand side gives them zero rates, so the RK4
-stages see them as constants and the checkpointed state holds them.
+stages see them as constants (``integrate``'s stage and update loops stop before them when they
+form the tail of the state vector, as they do) and the checkpointed state holds them.
 
 **Per step** (``engine.kernels._control_step``, called by ``integrate`` after each RK4 update
 and once before the first step): (1) advance the damper states over the step just taken with
 ``damper_advance`` along the actual stroke and rate at its two ends (cubic Hermite between
 them, sub-stepped: stable for the stiff Bouc-Wen states), with the command held over the step;
-(2) sample the eight ``S_*`` signals through their sensors: the element's stroke and rate, and
-the displacement, velocity and acceleration along the element axis of the two damper points
+(2) sample the ``S_*`` signals the law reads (``laws.LAW_SIGNALS``; the others have no sensor
+row and read zero) through their sensors: the element's stroke and rate, and the displacement,
+velocity and acceleration along the element axis of the two damper points
 (``measure_at: damper_points``) or body reference points (``bodies``) in the track frame;
 accelerations come from the last RK4 stage's derivative, without the track frame's own
 acceleration; (3) evaluate the law: the command of the next step; (4) store stroke, rate,
