@@ -2,9 +2,10 @@
 
 1. Model A on the default tangent (500 m at 200 km/h, fixed step 1 ms) with the eight vertical
    primary dampers replaced by modified Bouc-Wen MR dampers under skyhook, against the passive
-   run of the same vehicle at the same step, built once, best of three kernel runs each
-   (``run_simulation`` only; post-processing is the same for both), process CPU time (the
-   kernel runs in one thread; wall time on the shared machine follows the other jobs).
+   run of the same vehicle at the same step, built once, best of seven kernel runs each, the
+   cases taken in turn (``run_simulation`` only; post-processing is the same for both),
+   process CPU time (the kernel runs in one thread; wall time on the shared machine follows
+   the other jobs); model B best of five.
    Target ratio <= 2.
    The same on model B (scenarios/tangent_180_model_b.yaml cut to 500 m, 180 km/h, at model B's
    automatic step of 1 ms, where the MR dampers are stable since their states are advanced to
@@ -68,42 +69,51 @@ def _load() -> str:
     return f"load average {one:.2f} / {five:.2f}"
 
 
-def _kernel_time(path, repeats: int = 3, cpu: bool = False) -> float:
-    """Best of ``repeats`` kernel runs [s]: wall time, or with ``cpu`` the process CPU time
-    (less disturbed by other jobs on a shared machine; the kernel runs in one thread)."""
+def _kernel_times(cases: list, repeats: int = 7) -> list[float]:
+    """Best of ``repeats`` kernel runs of each case [s] of process CPU time (less disturbed by
+    other jobs on a shared machine than wall time; the kernel runs in one thread). The cases
+    are built first and run in turn, round after round, so a change of the machine's load
+    falls on all of them alike (three runs of one case after the other gave model A ratios of
+    2.31 and 2.44 for the same code in two invocations at load 1-7)."""
     from bogie_cli.config.scenario import load_scenario
     from bogie_cli.engine.simulate import run_simulation
     from bogie_cli.simulation import build_model
 
-    loaded = load_scenario(path) if isinstance(path, Path) else path
-    model, _ = build_model(loaded)
-    c = loaded.config
-    run_simulation(model, c.speed, 0.05, c.solver, start_distance=0.0)  # compile
-    best = float("inf")
-    clock = time.process_time if cpu else time.perf_counter
+    runs = []
+    for path in cases:
+        loaded = load_scenario(path) if isinstance(path, Path) else path
+        model, _ = build_model(loaded)
+        c = loaded.config
+        run_simulation(model, c.speed, 0.05, c.solver, start_distance=0.0)  # compile
+        runs.append((model, c))
+    best = [float("inf")] * len(runs)
     for _ in range(repeats):
-        start = clock()
-        run_simulation(model, c.speed, c.run_duration, c.solver, start_distance=0.0)
-        best = min(best, clock() - start)
+        for k, (model, c) in enumerate(runs):
+            start = time.process_time()
+            run_simulation(model, c.speed, c.run_duration, c.solver, start_distance=0.0)
+            best[k] = min(best[k], time.process_time() - start)
     return best
 
 
 def overhead() -> None:
     with tempfile.TemporaryDirectory() as folder:
         tmp = Path(folder)
-        passive = _kernel_time(_scenario(tmp, None, 500.0), cpu=True)
-        mr = _kernel_time(_scenario(tmp, [{"directions": ["z"], "law": "skyhook",
-                                           "damper_model": "bouc_wen"}], 500.0), cpu=True)
+        passive, mr = _kernel_times([
+            _scenario(tmp, None, 500.0),
+            _scenario(tmp, [{"directions": ["z"], "law": "skyhook",
+                             "damper_model": "bouc_wen"}], 500.0)])
     print(f"model A, 500 m at 200 km/h, h = 1 ms, CPU time: passive {passive:.3f} s, eight "
           f"Bouc-Wen MR dampers under skyhook {mr:.3f} s, ratio {mr / passive:.2f} "
           f"(target <= 2; {_load()})")
 
 
 def overhead_model_b(time_step: float = 1.0e-3) -> None:
-    passive = _kernel_time(_model_b(None, 500.0, time_step), cpu=True)
-    for direction in ("z", "y", "x"):
-        mr = _kernel_time(_model_b({"directions": [direction], "law": "skyhook",
-                                    "damper_model": "bouc_wen"}, 500.0, time_step), cpu=True)
+    directions = ("z", "y", "x")
+    times = _kernel_times([_model_b(None, 500.0, time_step)] + [
+        _model_b({"directions": [d], "law": "skyhook", "damper_model": "bouc_wen"}, 500.0,
+                 time_step) for d in directions], repeats=5)
+    passive = times[0]
+    for direction, mr in zip(directions, times[1:], strict=True):
         print(f"model B, 500 m at 180 km/h, h = {time_step * 1e3:g} ms, CPU time: passive "
               f"{passive:.3f} s, eight Bouc-Wen MR dampers ({direction}) under skyhook "
               f"{mr:.3f} s, ratio {mr / passive:.2f} (target <= 2; {_load()})")
