@@ -401,6 +401,11 @@ def run_batch(models: list[AssembledModel], speed: float, duration: float, solve
     if not models:
         return []
     ref = models[0]
+    if len(np.asarray(ref.arrays.get("ctl_i", ()))):
+        # The batch integrator has no per-step controller update (kernels.integrate_batch):
+        # the MR dampers' states and commands would stay at their initial values.
+        raise InputError("run_batch cannot run controlled (semi-active) elements; run such "
+                         "designs one by one (run)", field="vehicle.semi_active")
     for m in models[1:]:
         same = (m.arrays["eli"].shape == ref.arrays["eli"].shape
                 and np.array_equal(m.arrays["eli"], ref.arrays["eli"])

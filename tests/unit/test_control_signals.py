@@ -73,3 +73,26 @@ def test_skyhook_dampers_sample_two_signals_on_their_old_noise_channels(tmp_path
         assert signal in (L.S_VS, L.S_VREL)
         # channel = position among all eight signals of all controllers, as before
         assert sensor[SN_CHANNEL] == L.N_SIGNALS * c + signal
+
+
+def test_batch_integration_refuses_controlled_elements(tmp_path):
+    # The batch integrator has no per-step controller update, so a batch of semi-active designs
+    # would run with frozen dampers: it is refused, naming the field.
+    from bogie_cli.config.scenario import load_scenario
+    from bogie_cli.engine.simulate import run_batch
+    from bogie_cli.errors import InputError
+    from bogie_cli.simulation import build_model
+
+    vehicle = yaml.safe_load((REPO / "scenarios/vehicles/manchester_passenger.yaml").read_text())
+    vehicle = vehicle["vehicle"]
+    vehicle["semi_active"] = [{"directions": ["z"], "law": "skyhook",
+                               "damper_model": "bouc_wen"}]
+    path = tmp_path / "mr.yaml"
+    path.write_text(yaml.safe_dump({
+        "name": "mr", "vehicle": vehicle, "speed": 55.556, "distance": 60.0, "seed": 1,
+        "track": str(REPO / "scenarios/tracks/tangent_erri_low.yaml"),
+        "solver": {"time_step": 1.0e-3}, "post": {"settle_distance": 10.0}}))
+    model, _ = build_model(load_scenario(path))
+    with pytest.raises(InputError, match="controlled") as error:
+        run_batch([model, model], 55.556, 0.1)
+    assert error.value.field == "vehicle.semi_active"
