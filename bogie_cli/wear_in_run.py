@@ -2,26 +2,29 @@
 
 ``bogie wear`` post-processes a stored result file (thesis Sect. 3.3.4, Fig. 6: contact search
 on the real profiles, Hertz, FASTSIM, thesis Eq. 13-16). A study cannot run it afterwards on
-files it never keeps, so a scenario may ask for it as part of its metrics: the finished run is
-written to a temporary result file exactly as ``bogie simulate`` writes it, and the
-post-processor reads it through the same reader as ``bogie wear``
-(:func:`bogie_cli.io.wear_results.read_stored_motion`), with the settings and profiles of the
-stored scenario. The ``wear_ecfa.*`` metrics are therefore those ``bogie wear`` gives on the
-saved run, by construction (``tests/unit/test_wear_in_run.py`` checks it), and they go through
-the studies like any other metric. The temporary file is removed; the per-sample contact and
-wear arrays of ``bogie wear`` (group ``wear_postprocessor``) are not kept.
+files it never keeps, so a scenario may ask for it as part of its metrics. The finished run is
+not written to a file: :class:`_RunView` shows the post-processor the datasets ``bogie
+simulate`` would write (the same arrays, states with the dependent coordinates and static
+approach of ``simulation._write_output``, the sampled track at each wheelset, the wheel normal
+forces, the normalised scenario), and the one selection of the reader,
+:func:`bogie_cli.io.wear_results.motion_from_run`, turns them into the post-processor's input,
+with the settings and profiles of that scenario. The ``wear_ecfa.*`` metrics are therefore
+those ``bogie wear`` gives on the saved run (``tests/cli/test_wear_in_run.py`` checks it on
+models A, B and C), and they go through the studies like any other metric. The per-sample
+contact and wear arrays of ``bogie wear`` (group ``wear_postprocessor``) are not kept.
 
-Cost: the file write and the post-processor, more than the run itself (CPU time, quiet
-machine): a 2 km model A run 0.20 -> 5.04 s (25x: model A's kernel is cheap and its rigid
-wheelsets are placed on the profiles first), 1 km of model B 1.04 -> 3.72 s (3.6x), model C in
-R 300 m 1.53 -> 4.15 s (2.7x).
+Cost: the post-processor, more than the run itself for model A (CPU time; see
+``bench/paper_d.py`` and ``bench/wear_postprocessor.py`` for the figures measured with this
+path): the contact search's probe for new contacts over the wheel profile dominates, then
+Hertz and FASTSIM per contact.
 """
 
 from __future__ import annotations
 
-import tempfile
 from pathlib import Path
 from typing import Any
+
+import numpy as np
 
 from bogie_cli.errors import BogieError
 from bogie_cli.post.common import Metric
@@ -52,8 +55,7 @@ def add_ecfa_wear(loaded: Any, outcome: Any, metrics: dict[str, Metric],
         wheels leave the profiles, a profile is unreadable): the run itself is kept, as for
         every other post-processor.
     """
-    from bogie_cli.io.wear_results import read_stored_motion
-    from bogie_cli.simulation import write_result
+    from bogie_cli.io.wear_results import motion_from_run
     from bogie_cli.wear_postprocessor import (
         compute_wear,
         geometry_from_scenario,
@@ -61,10 +63,7 @@ def add_ecfa_wear(loaded: Any, outcome: Any, metrics: dict[str, Metric],
     )
 
     try:
-        with tempfile.TemporaryDirectory(prefix="bogie-ecfa-") as folder:
-            path = Path(folder) / "run.h5"
-            write_result(path, loaded, outcome)
-            motion = read_stored_motion(path)
+        motion = motion_from_run(_RunView(loaded, outcome), str(loaded.source or ""))
         settings = settings_from_scenario(motion.scenario)
         settings.check()
         # Relative profile names resolve where the run's own contact found them.
@@ -82,3 +81,116 @@ def add_ecfa_wear(loaded: Any, outcome: Any, metrics: dict[str, Metric],
         return
     for name, (value, units, method) in result.metrics.items():
         metrics[f"wear_ecfa.{name}"] = Metric(float(value), units, method)
+
+
+class _RunView:
+    """A finished run seen as its result file (the part the ECF-A reader uses).
+
+    The datasets are those :func:`bogie_cli.simulation.write_result` writes, from the same
+    arrays: ``states/<body>/<quantity>`` and the rates of the run's coordinates; for the
+    wheelsets the dependent coordinates (``engine.simulate.body_motion``, attribute
+    ``dependent``) and, on elastic table contact, the ``static_approach`` of
+    ``vertical_displacement``; ``track/<wheelset>/<quantity>`` sampled at each wheelset;
+    ``contact/<wheelset>/<side>/normal_force``; the scenario as the stored text parses (the
+    normalised document, ``LoadedScenario.text`` is its YAML dump). Only what
+    :func:`bogie_cli.io.wear_results.motion_from_run` asks for is computed.
+    """
+
+    def __init__(self, loaded: Any, outcome: Any) -> None:
+        from bogie_cli.simulation import _COORDINATES, _RATE_NAMES
+
+        self._loaded = loaded
+        self._outcome = outcome
+        output = outcome.output
+        self.time = np.asarray(output.time, dtype=float)
+        self.speed = float(loaded.config.speed)
+        self._states: dict[str, tuple[np.ndarray, dict]] = {}
+        for column, name in enumerate(output.dof_names):
+            body, _, quantity = name.partition("/")
+            rate = _RATE_NAMES.get(quantity, quantity + "_rate")
+            self._states[f"{body}/{quantity}"] = (output.displacement[:, column], {})
+            self._states[f"{body}/{rate}"] = (output.velocity[:, column], {})
+        model = outcome.model
+        self._wheelsets = list(output.wheelset_names)
+        if model is not None:
+            from bogie_cli.engine.simulate import body_motion
+
+            for wheelset in self._wheelsets:
+                if wheelset not in model.topology.body_names:
+                    continue
+                displacement, velocity = None, None
+                for index, quantity in enumerate(_COORDINATES):
+                    if f"{wheelset}/{quantity}" in self._states:
+                        continue
+                    if displacement is None:
+                        displacement, velocity = body_motion(model, output, wheelset)
+                    flag = {"dependent": True}
+                    self._states[f"{wheelset}/{quantity}"] = (displacement[:, index], flag)
+                    self._states[f"{wheelset}/{_RATE_NAMES[quantity]}"] = (velocity[:, index],
+                                                                          flag)
+            self._static_approach(model)
+        self.bodies = sorted({key.partition("/")[0] for key in self._states})
+        self._track: dict[str, dict[str, np.ndarray]] = {}
+
+    def _static_approach(self, model: Any) -> None:
+        """``static_approach`` on the elastic table contact wheelsets (as
+        ``simulation._write_static_approach``) [m]."""
+        from bogie_cli.vehicle.codes import C_DELTA0, CM_ELASTIC_TABLE
+
+        coi = np.asarray(model.arrays["coi"])
+        cof = np.asarray(model.arrays["cof"])
+        names = model.topology.body_names
+        for c in range(coi.shape[0]):
+            if int(coi[c, 1]) != CM_ELASTIC_TABLE:
+                continue
+            key = f"{names[int(coi[c, 0])]}/vertical_displacement"
+            if key in self._states:
+                values, attrs = self._states[key]
+                self._states[key] = (values, {**attrs, "static_approach": float(cof[c, C_DELTA0]),
+                                              "static_approach_units": "m"})
+
+    @property
+    def scenario(self) -> dict:
+        """The normalised scenario the result file stores (``LoadedScenario.text`` parsed)."""
+        return self._loaded.config.model_dump(mode="json")
+
+    def dataset_attrs(self, name: str) -> dict | None:
+        group, _, key = name.partition("/")
+        if group == "states" and key in self._states:
+            return dict(self._states[key][1])
+        return None
+
+    def history(self, name: str) -> np.ndarray | None:
+        group, _, key = name.partition("/")
+        if group == "states":
+            found = self._states.get(key)
+            return None if found is None else np.asarray(found[0], dtype=float)
+        if group == "track":
+            wheelset, _, quantity = key.partition("/")
+            values = self._sampled_track(wheelset).get(quantity)
+            return None if values is None else np.asarray(values, dtype=float)
+        if group == "contact":
+            wheelset, _, rest = key.partition("/")
+            side, _, quantity = rest.partition("/")
+            if (quantity == "normal_force" and wheelset in self._wheelsets
+                    and side in ("left", "right")):
+                values = self._outcome.output.normal_force
+                index = self._wheelsets.index(wheelset)
+                return np.asarray(values[:, index, ("left", "right").index(side)], dtype=float)
+        return None
+
+    def _sampled_track(self, wheelset: str) -> dict[str, np.ndarray]:
+        """Track quantities at the wheelset (``track/<wheelset>`` of the result file)."""
+        if wheelset not in self._track:
+            from bogie_cli.simulation import wheelset_offsets
+
+            output, tables, model = self._outcome.output, self._outcome.track, self._outcome.model
+            sampled: dict[str, np.ndarray] = {}
+            if tables is not None and model is not None and wheelset in self._wheelsets:
+                offsets = wheelset_offsets(model.topology, self._wheelsets)
+                index = self._wheelsets.index(wheelset)
+                sampled = {key: values for key, values in
+                           tables.sample(output.distance + offsets[index]).items()
+                           if key != "distance"}
+            self._track[wheelset] = sampled
+        return self._track[wheelset]

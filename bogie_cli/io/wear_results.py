@@ -44,8 +44,8 @@ from bogie_cli.errors import ResultFileError
 from bogie_cli.io.axes import attach_time_axes
 from bogie_cli.io.hdf5 import atomic_h5, write_dataset, write_metric
 
-__all__ = ["StoredMotion", "read_stored_motion", "read_run_status", "write_wear_results",
-           "write_motion_file", "GROUP", "METRIC_GROUP"]
+__all__ = ["StoredMotion", "read_stored_motion", "motion_from_run", "read_run_status",
+           "write_wear_results", "write_motion_file", "GROUP", "METRIC_GROUP"]
 
 GROUP = "wear_postprocessor"
 METRIC_GROUP = "wear_ecfa"
@@ -97,7 +97,7 @@ def read_stored_motion(path: str | Path) -> StoredMotion:
     """Read the stored wheelset motion of a simulation result file.
 
     The file is read through the results API (:func:`bogie_cli.results.open_result`), which
-    knows the layout; this function picks the quantities the post-processor needs.
+    knows the layout; :func:`motion_from_run` picks the quantities the post-processor needs.
 
     Parameters
     ----------
@@ -118,50 +118,79 @@ def read_stored_motion(path: str | Path) -> StoredMotion:
 
     path = Path(path)
     with open_result(path, "simulation") as run:
-        time = run.time
-        speed = run.speed
-        names = sorted((k for k in run.bodies if re.fullmatch(r"wheelset_\d+", k)),
-                       key=lambda k: int(k.split("_")[1]))
-        if not names:
-            raise ResultFileError("no 'states/wheelset_<k>' groups: nothing to post-process.",
-                                  file=str(path), field="states")
-        n = time.size
-        states = np.zeros((len(names), n, len(STATE_QUANTITIES)))
-        track = np.zeros((len(names), n, len(TRACK_QUANTITIES)))
-        normal = np.full((len(names), n, 2), np.nan)
-        assumed = []
-        for w, name in enumerate(names):
-            for j, q in enumerate(STATE_QUANTITIES):
-                key = f"states/{name}/{q}"
-                attrs = run.dataset_attrs(key)
-                # A dependent coordinate is treated as absent, so the post-processor puts the
-                # wheelset in rigid contact on the real profiles and lets it roll freely.
-                if attrs is not None and not (attrs.get("dependent") and q in _CONSTRAINED):
-                    states[w, :, j] = run.history(key)
-                    if q == "vertical_displacement":
-                        # Elastic contact: the wheels sink in by their static approach at
-                        # z = 0 (simulation._write_static_approach; z points up, away from
-                        # the rails); the contact search must place the wheelset where the
-                        # run's contact saw it.
-                        states[w, :, j] -= float(attrs.get("static_approach", 0.0))
-                elif q in ("lateral_displacement", "yaw_angle"):
-                    raise ResultFileError(f"missing '{key}'.", file=str(path), field=key)
-                else:
-                    assumed.append(key)
-            for j, q in enumerate(TRACK_QUANTITIES):
-                key = f"track/{name}/{q}"
-                values = run.history(key)
-                if values is None:
-                    assumed.append(key)
-                else:
-                    track[w, :, j] = values
-            for side, side_name in enumerate(SIDES):
-                values = run.history(f"contact/{name}/{side_name}/normal_force")
-                if values is not None:
-                    normal[w, :, side] = values
-        # A stored scenario that is not a safe YAML mapping is a damaged or foreign file, not
-        # "no settings": the wear settings and profiles come from it.
-        scenario = run.scenario
+        return motion_from_run(run, str(path))
+
+
+def motion_from_run(run, file: str | None = None) -> StoredMotion:
+    """The post-processor's arrays from a run seen through the results API's interface.
+
+    ``run`` needs ``time`` [s], ``speed`` [m/s], ``bodies``, ``dataset_attrs(path)``,
+    ``history(path)`` and ``scenario`` as :class:`bogie_cli.results.SimulationResult` has
+    them: an open result file (:func:`read_stored_motion`), or a finished run in memory that
+    shows the datasets ``bogie simulate`` would write (:mod:`bogie_cli.wear_in_run`), so that
+    both go through this one selection.
+
+    Parameters
+    ----------
+    run : SimulationResult or compatible
+        Source of the datasets.
+    file : str, optional
+        File named in error messages.
+
+    Returns
+    -------
+    StoredMotion
+        The arrays the post-processor needs.
+
+    Raises
+    ------
+    ResultFileError
+        If there are no wheelset states or a wheelset lacks its lateral displacement or yaw.
+    """
+    time = run.time
+    speed = run.speed
+    names = sorted((k for k in run.bodies if re.fullmatch(r"wheelset_\d+", k)),
+                   key=lambda k: int(k.split("_")[1]))
+    if not names:
+        raise ResultFileError("no 'states/wheelset_<k>' groups: nothing to post-process.",
+                              file=file, field="states")
+    n = time.size
+    states = np.zeros((len(names), n, len(STATE_QUANTITIES)))
+    track = np.zeros((len(names), n, len(TRACK_QUANTITIES)))
+    normal = np.full((len(names), n, 2), np.nan)
+    assumed = []
+    for w, name in enumerate(names):
+        for j, q in enumerate(STATE_QUANTITIES):
+            key = f"states/{name}/{q}"
+            attrs = run.dataset_attrs(key)
+            # A dependent coordinate is treated as absent, so the post-processor puts the
+            # wheelset in rigid contact on the real profiles and lets it roll freely.
+            if attrs is not None and not (attrs.get("dependent") and q in _CONSTRAINED):
+                states[w, :, j] = run.history(key)
+                if q == "vertical_displacement":
+                    # Elastic contact: the wheels sink in by their static approach at
+                    # z = 0 (simulation._write_static_approach; z points up, away from
+                    # the rails); the contact search must place the wheelset where the
+                    # run's contact saw it.
+                    states[w, :, j] -= float(attrs.get("static_approach", 0.0))
+            elif q in ("lateral_displacement", "yaw_angle"):
+                raise ResultFileError(f"missing '{key}'.", file=file, field=key)
+            else:
+                assumed.append(key)
+        for j, q in enumerate(TRACK_QUANTITIES):
+            key = f"track/{name}/{q}"
+            values = run.history(key)
+            if values is None:
+                assumed.append(key)
+            else:
+                track[w, :, j] = values
+        for side, side_name in enumerate(SIDES):
+            values = run.history(f"contact/{name}/{side_name}/normal_force")
+            if values is not None:
+                normal[w, :, side] = values
+    # A stored scenario that is not a safe YAML mapping is a damaged or foreign file, not
+    # "no settings": the wear settings and profiles come from it.
+    scenario = run.scenario
     has_normal = bool(np.all(np.isfinite(normal)))
     return StoredMotion(time, speed, states, track, normal if has_normal else None, scenario,
                         assumed, names)

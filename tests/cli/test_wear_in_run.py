@@ -1,9 +1,12 @@
 """ECF-A wear inside a run (scenario ``post.wear_ecfa: true``, issue 12 item 2).
 
 The reference is ``bogie wear`` itself: the same scenario run without the option and
-post-processed afterwards must give the same ``wear_ecfa.*`` values (the in-run path writes the
-run to a temporary file and reads it with the same reader, so they are equal to round-off; a
-difference would mean the two paths see different motions, profiles or settings). The study
+post-processed afterwards must give the same ``wear_ecfa.*`` values (the in-run path shows the
+reader's selection, ``io.wear_results.motion_from_run``, the arrays ``bogie simulate`` would
+write, without a file, so they are equal to round-off; a difference would mean the two paths
+see different motions, profiles or settings). Models A (rigid placement on the profiles), B
+(elastic wheelsets, the run's wheel loads) and C (per-element suspension, curve with measured
+irregularities: rail roll and curvature in the search). The study
 pre-flight accepts ``wear_ecfa`` metrics only where a run produces them.
 """
 
@@ -26,8 +29,9 @@ def _ecfa(path: Path) -> dict[str, float]:
 
 
 @pytest.mark.parametrize("scenario, distance", [
-    (DEFAULT, 300), (REPO / "scenarios" / "tangent_180_model_b.yaml", 150)],
-    ids=["model_a", "model_b"])
+    (DEFAULT, 300), (REPO / "scenarios" / "tangent_180_model_b.yaml", 150),
+    (REPO / "scenarios" / "studies" / "paper_d_model_c" / "curve_r300.yaml", 150)],
+    ids=["model_a", "model_b", "model_c"])
 def test_in_run_ecfa_metrics_equal_bogie_wear_on_the_saved_run(bogie, tmp_path, scenario,
                                                                 distance):
     # Model B: elastic wheelsets, whose normal force source is bogie wear's default (the run's
