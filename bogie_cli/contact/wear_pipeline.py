@@ -45,7 +45,7 @@ from bogie_cli.contact.fastsim import (
     SCHEME_STRIPS_RICHARDSON,
     fastsim_forces_nb,
 )
-from bogie_cli.contact.hertz import hertz_contact_nb, hertz_stiffness_nb
+from bogie_cli.contact.hertz import _axis_ratio_nb, elliptic_integrals_nb
 from bogie_cli.contact.kalker import KALKER_TABLE_E3
 from bogie_cli.errors import InputError
 
@@ -224,6 +224,43 @@ def rail_offsets(track: np.ndarray, geometry: TrackGeometry,
 
 
 @njit(cache=True)
+def _hertz_shape_nb(curvature_x, curvature_y):
+    """Axis ratio and elliptic integrals of a Hertz contact, the costly part of
+    :func:`bogie_cli.contact.hertz.hertz_contact_nb` (a bisection), which depends on the
+    curvatures only: ``(k, K, (K - E) / m)`` [-]."""
+    if curvature_x <= curvature_y:
+        k = _axis_ratio_nb(curvature_x, curvature_y)
+    else:
+        k = _axis_ratio_nb(curvature_y, curvature_x)
+    if k >= 1.0:
+        return k, 0.5 * math.pi, 0.25 * math.pi
+    big_k, _, k_minus_e = elliptic_integrals_nb(k)
+    m = (1.0 - k) * (1.0 + k)
+    return k, big_k, k_minus_e / m
+
+
+@njit(cache=True)
+def _hertz_from_shape_nb(curvature_x, curvature_y, normal_force, combined_modulus, k, big_k,
+                         kme_over_m):
+    """``(a, b, delta)`` of :func:`bogie_cli.contact.hertz.hertz_contact_nb` from
+    :func:`_hertz_shape_nb`, with its arithmetic (bit for bit: tests/unit/
+    test_ecfa_pipeline.py), so that the stiffness and the semi-axes of one contact share one
+    bisection [m, m, m]."""
+    curv_long = curvature_x if curvature_x <= curvature_y else curvature_y
+    a_long = (3.0 * normal_force * kme_over_m / (2.0 * math.pi * combined_modulus
+                                                  * curv_long)) ** (1.0 / 3.0)
+    a_short = k * a_long
+    if normal_force > 0.0:
+        p0 = 1.5 * normal_force / (math.pi * a_long * a_short)
+    else:
+        p0 = 0.0
+    delta = p0 * a_short * big_k / combined_modulus
+    if curvature_x <= curvature_y:
+        return a_long, a_short, delta
+    return a_short, a_long, delta
+
+
+@njit(cache=True)
 def _contact_forces_nb(records, states, track, speed, nominal_radius, stored_normal,
                        combined_modulus, shear_modulus, poisson_ratio, friction, nx, ny, table,
                        out):
@@ -238,16 +275,22 @@ def _contact_forces_nb(records, states, track, speed, nominal_radius, stored_nor
     normal = np.empty(3)
     centre = np.empty(3)
     velocity = np.empty(3)
+    weights = np.zeros(records.shape[2])
+    shape = np.zeros((records.shape[2], 3))  # per contact: _hertz_shape_nb
     for t in range(n):
         for side in range(2):
             sign = 1.0 if side == 0 else -1.0
             # Normal forces by Hertz from the penetration (or shares of a stored wheel force).
-            weights = np.zeros(records.shape[2])
+            for k in range(records.shape[2]):
+                weights[k] = 0.0
             total = 0.0
             for k in range(records.shape[2]):
                 rec = records[t, side, k]
                 if rec[17] > 0.0 and rec[4] > 0.0:
-                    stiffness = hertz_stiffness_nb(rec[14], rec[15], combined_modulus)
+                    shape[k, 0], shape[k, 1], shape[k, 2] = _hertz_shape_nb(rec[14], rec[15])
+                    stiffness = _hertz_from_shape_nb(rec[14], rec[15], 1.0, combined_modulus,
+                                                     shape[k, 0], shape[k, 1],
+                                                     shape[k, 2])[2] ** -1.5
                     weights[k] = stiffness * rec[4] ** 1.5
                     total += weights[k]
             for k in range(records.shape[2]):
@@ -262,7 +305,8 @@ def _contact_forces_nb(records, states, track, speed, nominal_radius, stored_nor
                     force = stored_normal[t, side] * weights[k] / total
                     if not force > 0.0:
                         continue
-                a, b, _, _ = hertz_contact_nb(rec[14], rec[15], force, combined_modulus)
+                a, b, _ = _hertz_from_shape_nb(rec[14], rec[15], force, combined_modulus,
+                                               shape[k, 0], shape[k, 1], shape[k, 2])
                 point[0] = rec[5]
                 point[1] = sign * rec[6]
                 point[2] = rec[7]

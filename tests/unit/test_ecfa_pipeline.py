@@ -192,3 +192,27 @@ def test_rigid_placement_matches_the_independent_rigid_pose():
         assert placed[k, 2] == pytest.approx(z, abs=1e-9)
         assert placed[k, 4] == pytest.approx(roll, abs=1e-9)
     np.testing.assert_allclose(placed[:, 8], np.gradient(placed[:, 2], time))
+
+
+def test_hertz_of_the_pipeline_is_that_of_contact_hertz_bit_for_bit():
+    # The pipeline computes each contact's Hertz stiffness and semi-axes from one bisection
+    # of the axis ratio (wear_pipeline._hertz_shape_nb); the reference is contact.hertz itself
+    # (hertz_stiffness_nb, hertz_contact_nb), whose arithmetic it repeats: any difference, even
+    # of one unit in the last place, would change bogie wear's stored numbers.
+    from bogie_cli.contact.hertz import hertz_contact_nb, hertz_stiffness_nb
+    from bogie_cli.contact.wear_pipeline import _hertz_from_shape_nb, _hertz_shape_nb
+
+    rng = np.random.default_rng(3)
+    modulus = 82.0e9 / (1.0 - 0.28)
+    # Curvature sums of wheel/rail patches (tread 0.5-5 1/m, flange up to 40 1/m), equal
+    # ones (circular patch, k = 1) and both orders of A and B.
+    pairs = [(1.0, 1.0), (3.0, 0.5), (0.5, 3.0)] + [tuple(v) for v in
+                                                    10.0 ** rng.uniform(-0.5, 1.6, (200, 2))]
+    for cx, cy in pairs:
+        force = float(rng.uniform(1.0e3, 1.2e5))
+        shape = _hertz_shape_nb(cx, cy)
+        a, b, delta = _hertz_from_shape_nb(cx, cy, force, modulus, *shape)
+        ref = hertz_contact_nb(cx, cy, force, modulus)
+        assert (a, b, delta) == ref[:3]
+        stiffness = _hertz_from_shape_nb(cx, cy, 1.0, modulus, *shape)[2] ** -1.5
+        assert stiffness == hertz_stiffness_nb(cx, cy, modulus)
