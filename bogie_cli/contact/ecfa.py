@@ -700,11 +700,34 @@ def _station_gap_nb(centre, rot, wheel_offset, rail_y, rail_z, inclination, whee
                               rail_coef, w, math.sin(beta), math.cos(beta), curvature)
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
+def _spline_value_nb(knots, coefficients, x):
+    """The value ``h`` of :func:`spline_eval_nb` (same interval, same arithmetic), inlined into
+    the probe's loop: a call per evaluation cost about as much as the evaluation [m]."""
+    n = knots.size
+    if x <= knots[0]:
+        i = 0
+    elif x >= knots[n - 1]:
+        i = n - 2
+    else:
+        i = int((x - knots[0]) / (knots[n - 1] - knots[0]) * (n - 1))
+        if i > n - 2:
+            i = n - 2
+        while i < n - 2 and knots[i + 1] <= x:
+            i += 1
+        while i > 0 and knots[i] > x:
+            i -= 1
+    dx = x - knots[i]
+    return ((coefficients[0, i] * dx + coefficients[1, i]) * dx + coefficients[2, i]) * dx \
+        + coefficients[3, i]
+
+
+@njit(cache=True, inline="always")
 def _station_gap_sc_nb(centre, rot, wheel_offset, rail_y, rail_z, ca, sa, wheel_knots,
                        wheel_coef, rail_knots, rail_coef, w, sb, cb, curvature):
-    """:func:`_station_gap_nb` with the sines and cosines precomputed (the probe's hot loop)."""
-    g, _, _ = spline_eval_nb(wheel_knots, wheel_coef, w)
+    """:func:`_station_gap_nb` with the sines and cosines precomputed (the probe's hot loop,
+    inlined there with its spline evaluations)."""
+    g = _spline_value_nb(wheel_knots, wheel_coef, w)
     lat = wheel_offset + w
     px = centre[0] + rot[0, 0] * g * sb + rot[0, 1] * lat - rot[0, 2] * g * cb
     py = centre[1] + rot[1, 0] * g * sb + rot[1, 1] * lat - rot[1, 2] * g * cb
@@ -720,11 +743,11 @@ def _station_gap_sc_nb(centre, rot, wheel_offset, rail_y, rail_z, ca, sa, wheel_
             # The cubic extrapolated beyond the rail's ends is meaningless (tens of metres a
             # few mm past a steep gauge face): a point beside the rail head would otherwise be
             # pulled back onto it with a spurious gap of -20 mm (flange tips over a rolled rail).
-            f, _, _ = spline_eval_nb(rail_knots, rail_coef, min(max(u, u_lo), u_hi))
+            f = _spline_value_nb(rail_knots, rail_coef, min(max(u, u_lo), u_hi))
             u = (py - ry + sa * f) / ca
     if u < rail_knots[0] or u > rail_knots[rail_knots.size - 1]:
         return 1.0e9, px, u
-    f, _, _ = spline_eval_nb(rail_knots, rail_coef, u)
+    f = _spline_value_nb(rail_knots, rail_coef, u)
     return pz - (rail_z + sa * u + ca * f), px, u
 
 
