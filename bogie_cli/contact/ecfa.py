@@ -371,6 +371,8 @@ def residual_jacobian_nb(s, centre, rot, wheel_offset, rail_y, rail_z, inclinati
     float
         ``delta = r_wr . n_r`` of thesis Eq. 23 with the unit rail normal (< 0 in contact) [m].
     """
+    # Scalars rather than ten small arrays per call (the allocations cost about as much as
+    # the arithmetic); every expression is the former one, in the same order.
     ca = math.cos(inclination)
     sa = math.sin(inclination)
     u = s[1]
@@ -385,62 +387,79 @@ def residual_jacobian_nb(s, centre, rot, wheel_offset, rail_y, rail_z, inclinati
     ks = curvature * s[0]
     rr1 = rail_y + ca * u - sa * f + 0.5 * ks * s[0]
     rr2 = rail_z + sa * u + ca * f
-    t2r = np.empty(3)
-    t2r[0] = 0.0
-    t2r[1] = ca - sa * fp
-    t2r[2] = sa + ca * fp
+    t2r0 = 0.0
+    t2r1 = ca - sa * fp
+    t2r2 = sa + ca * fp
     dt2r1 = -sa * fpp
     dt2r2 = ca * fpp
-    nr = np.empty(3)  # unnormalised outward normal t1r x t2r
-    nr[0] = ks * t2r[2]
-    nr[1] = -ca * fp - sa
-    nr[2] = -sa * fp + ca
-    dnr = np.empty(3)  # d nr / d s2r (d nr / d s1r = [k t2r_z, 0, 0])
-    dnr[0] = ks * dt2r2
-    dnr[1] = -ca * fpp
-    dnr[2] = -sa * fpp
-    # Wheel (thesis Eq. 19-20): r_w = R + A [g sin b, L + w, -g cos b].
-    rw = np.empty(3)
-    _matvec(rot, g * sb, wheel_offset + w, -g * cb, rw)
-    for i in range(3):
-        rw[i] += centre[i]
-    t1w = np.empty(3)
-    _matvec(rot, gp * sb, 1.0, -gp * cb, t1w)
-    t2w = np.empty(3)
-    _matvec(rot, g * cb, 0.0, g * sb, t2w)
-    d11 = np.empty(3)
-    _matvec(rot, gpp * sb, 0.0, -gpp * cb, d11)
-    d12 = np.empty(3)
-    _matvec(rot, gp * cb, 0.0, gp * sb, d12)
-    d22 = np.empty(3)
-    _matvec(rot, -g * sb, 0.0, g * cb, d22)
-    d = np.empty(3)
-    d[0] = rw[0] - s[0]
-    d[1] = rw[1] - rr1
-    d[2] = rw[2] - rr2
-    residual[0] = d[0] + ks * d[1]
-    residual[1] = t2r[1] * d[1] + t2r[2] * d[2]
-    residual[2] = _dot(t1w, nr)
-    residual[3] = _dot(t2w, nr)
+    nr0 = ks * t2r2  # unnormalised outward normal t1r x t2r
+    nr1 = -ca * fp - sa
+    nr2 = -sa * fp + ca
+    dnr0 = ks * dt2r2  # d nr / d s2r (d nr / d s1r = [k t2r_z, 0, 0])
+    dnr1 = -ca * fpp
+    dnr2 = -sa * fpp
+    # Wheel (thesis Eq. 19-20): r_w = R + A [g sin b, L + w, -g cos b]; rows of A times the
+    # body-frame vectors as _matvec.
+    x0 = g * sb
+    x1 = wheel_offset + w
+    x2 = -g * cb
+    rw0 = rot[0, 0] * x0 + rot[0, 1] * x1 + rot[0, 2] * x2
+    rw1 = rot[1, 0] * x0 + rot[1, 1] * x1 + rot[1, 2] * x2
+    rw2 = rot[2, 0] * x0 + rot[2, 1] * x1 + rot[2, 2] * x2
+    rw0 += centre[0]
+    rw1 += centre[1]
+    rw2 += centre[2]
+    x0 = gp * sb
+    x2 = -gp * cb
+    t1w0 = rot[0, 0] * x0 + rot[0, 1] * 1.0 + rot[0, 2] * x2
+    t1w1 = rot[1, 0] * x0 + rot[1, 1] * 1.0 + rot[1, 2] * x2
+    t1w2 = rot[2, 0] * x0 + rot[2, 1] * 1.0 + rot[2, 2] * x2
+    x0 = g * cb
+    x2 = g * sb
+    t2w0 = rot[0, 0] * x0 + rot[0, 1] * 0.0 + rot[0, 2] * x2
+    t2w1 = rot[1, 0] * x0 + rot[1, 1] * 0.0 + rot[1, 2] * x2
+    t2w2 = rot[2, 0] * x0 + rot[2, 1] * 0.0 + rot[2, 2] * x2
+    x0 = gpp * sb
+    x2 = -gpp * cb
+    d110 = rot[0, 0] * x0 + rot[0, 1] * 0.0 + rot[0, 2] * x2
+    d111 = rot[1, 0] * x0 + rot[1, 1] * 0.0 + rot[1, 2] * x2
+    d112 = rot[2, 0] * x0 + rot[2, 1] * 0.0 + rot[2, 2] * x2
+    x0 = gp * cb
+    x2 = gp * sb
+    d120 = rot[0, 0] * x0 + rot[0, 1] * 0.0 + rot[0, 2] * x2
+    d121 = rot[1, 0] * x0 + rot[1, 1] * 0.0 + rot[1, 2] * x2
+    d122 = rot[2, 0] * x0 + rot[2, 1] * 0.0 + rot[2, 2] * x2
+    x0 = -g * sb
+    x2 = g * cb
+    d220 = rot[0, 0] * x0 + rot[0, 1] * 0.0 + rot[0, 2] * x2
+    d221 = rot[1, 0] * x0 + rot[1, 1] * 0.0 + rot[1, 2] * x2
+    d222 = rot[2, 0] * x0 + rot[2, 1] * 0.0 + rot[2, 2] * x2
+    e0 = rw0 - s[0]
+    e1 = rw1 - rr1
+    e2 = rw2 - rr2
+    residual[0] = e0 + ks * e1
+    residual[1] = t2r1 * e1 + t2r2 * e2
+    residual[2] = t1w0 * nr0 + t1w1 * nr1 + t1w2 * nr2
+    residual[3] = t2w0 * nr0 + t2w1 * nr1 + t2w2 * nr2
     # d r_r / d s1r = t1r, d r_r / d s2r = t2r, d r_w / d s1w = t1w, d r_w / d s2w = t2w.
-    jacobian[0, 0] = -1.0 + curvature * (d[1] - ks * s[0])
-    jacobian[0, 1] = 0.0 - ks * t2r[1]
-    jacobian[0, 2] = t1w[0] + ks * t1w[1]
-    jacobian[0, 3] = t2w[0] + ks * t2w[1]
-    jacobian[1, 0] = 0.0 - ks * t2r[1]
-    jacobian[1, 1] = dt2r1 * d[1] + dt2r2 * d[2] - (t2r[1] * t2r[1] + t2r[2] * t2r[2])
-    jacobian[1, 2] = _dot(t2r, t1w)
-    jacobian[1, 3] = _dot(t2r, t2w)
-    jacobian[2, 0] = 0.0 + t1w[0] * curvature * t2r[2]
-    jacobian[2, 1] = _dot(t1w, dnr)
-    jacobian[2, 2] = _dot(d11, nr)
-    jacobian[2, 3] = _dot(d12, nr)
-    jacobian[3, 0] = 0.0 + t2w[0] * curvature * t2r[2]
-    jacobian[3, 1] = _dot(t2w, dnr)
-    jacobian[3, 2] = _dot(d12, nr)
-    jacobian[3, 3] = _dot(d22, nr)
-    norm = math.sqrt(nr[0] * nr[0] + nr[1] * nr[1] + nr[2] * nr[2])
-    return (d[0] * nr[0] + d[1] * nr[1] + d[2] * nr[2]) / norm
+    jacobian[0, 0] = -1.0 + curvature * (e1 - ks * s[0])
+    jacobian[0, 1] = 0.0 - ks * t2r1
+    jacobian[0, 2] = t1w0 + ks * t1w1
+    jacobian[0, 3] = t2w0 + ks * t2w1
+    jacobian[1, 0] = 0.0 - ks * t2r1
+    jacobian[1, 1] = dt2r1 * e1 + dt2r2 * e2 - (t2r1 * t2r1 + t2r2 * t2r2)
+    jacobian[1, 2] = t2r0 * t1w0 + t2r1 * t1w1 + t2r2 * t1w2
+    jacobian[1, 3] = t2r0 * t2w0 + t2r1 * t2w1 + t2r2 * t2w2
+    jacobian[2, 0] = 0.0 + t1w0 * curvature * t2r2
+    jacobian[2, 1] = t1w0 * dnr0 + t1w1 * dnr1 + t1w2 * dnr2
+    jacobian[2, 2] = d110 * nr0 + d111 * nr1 + d112 * nr2
+    jacobian[2, 3] = d120 * nr0 + d121 * nr1 + d122 * nr2
+    jacobian[3, 0] = 0.0 + t2w0 * curvature * t2r2
+    jacobian[3, 1] = t2w0 * dnr0 + t2w1 * dnr1 + t2w2 * dnr2
+    jacobian[3, 2] = d120 * nr0 + d121 * nr1 + d122 * nr2
+    jacobian[3, 3] = d220 * nr0 + d221 * nr1 + d222 * nr2
+    norm = math.sqrt(nr0 * nr0 + nr1 * nr1 + nr2 * nr2)
+    return (e0 * nr0 + e1 * nr1 + e2 * nr2) / norm
 
 
 @njit(cache=True)
