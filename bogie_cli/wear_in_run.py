@@ -13,10 +13,14 @@ those ``bogie wear`` gives on the saved run (``tests/cli/test_wear_in_run.py`` c
 models A, B and C), and they go through the studies like any other metric. The per-sample
 contact and wear arrays of ``bogie wear`` (group ``wear_postprocessor``) are not kept.
 
-Cost: the post-processor, more than the run itself for model A (CPU time; see
-``bench/paper_d.py`` and ``bench/wear_postprocessor.py`` for the figures measured with this
-path): the contact search's probe for new contacts over the wheel profile dominates, then
-Hertz and FASTSIM per contact.
+Cost of the post-processor against the run itself (CPU time, load average 2-3, medians of 3,
+before and after in back-to-back processes; ``bench/paper_d.py`` prints the share for every
+Paper D scenario): model C in R 300 m (Paper D, 510 m) 2.90 s on a 1.94 s run before (1.5x),
+1.41 s on 2.10 s now (0.67x); 1 km of model B 2.80 s on 0.87 s before (3.2x), 1.35 s on 1.04 s
+now (1.3x); a 2 km model A run 4.92 s on 0.22 s before (22x), 4.49 s on 0.16 s now (27x): its
+rigid placement on the profiles (``contact.wear_pipeline.place_rigid_wheelset``) is most of
+it and is not yet faster. In the search, the probe for new contacts over the wheel profile is
+about 80 % of the time, then Hertz and FASTSIM per contact.
 """
 
 from __future__ import annotations
