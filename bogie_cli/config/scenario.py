@@ -105,9 +105,8 @@ class PostSettings(StrictModel):
         False,
         description="Also run the ECF-A wear post-processor of thesis Fig. 6 (`bogie wear`: "
         "contact search on the real profiles, Hertz, FASTSIM) on the finished run and add its "
-        "wear_ecfa.* metrics, so that studies can use them; costly: 25x a model A run, 2.7-3.6x a "
-        "model B/C run "
-        "[-]")
+        "wear_ecfa.* metrics, so that studies can use them; costly: about as much again "
+        "as a model C run (0.7-1.35x), 1.3x a model B run, 27x a model A run, CPU time [-]")
 
 
 class AdmissibleSpeed(StrictModel):

@@ -15,7 +15,7 @@
 # volume), comfort (N_MV, lateral rms), safety (track shift force, Y/Q) and running stability
 # (EN 14363 sum-Y rms), and the ECF-A post-processor's wear (wear_ecfa.energy_rms: contact search,
 # Hertz and FASTSIM on the real profiles, thesis Fig. 6, run inside each run by post.wear_ecfa;
-# it makes each model C run 2.7-3.6x as costly, CPU time).
+# it costs 0.7-1.35x the model C run itself by scenario, CPU time: bench/paper_d.py).
 # Configuration "soft": primary longitudinal stiffness 7.85 MN/m per axle box (a quarter of the
 # benchmark's, a soft primary yaw stiffness for curving; model C's yaw dampers keep it stable at
 # 250 km/h: check with bogie stability). Otherwise identical to paper_d_model_c_stiff.yaml.
