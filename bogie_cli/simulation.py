@@ -93,7 +93,21 @@ _PATCH_FIELDS = {
                                    "Contact angle of the flange patch"),
     "flange_patch_longitudinal_creep_force": ("flange_patch_longitudinal_creep_force", "N",
                                               "Longitudinal creep force of the flange patch"),
+    **{f"second_patch_{name}": (f"second_patch_{name}", units, f"{text} of the wheel's second "
+                                "Hertz patch (0 where it carries no load), for its share of "
+                                "the wear number")
+       for name, units, text in (
+           ("creep_force_longitudinal", "N", "Longitudinal creep force F_xi"),
+           ("creep_force_lateral", "N", "Lateral creep force F_eta in the contact plane"),
+           ("spin_moment", "N m", "Spin moment about the normal"),
+           ("creepage_longitudinal", "1", "Longitudinal creepage nu_xi"),
+           ("creepage_lateral", "1", "Lateral creepage nu_eta"),
+           ("creepage_spin", "1/m", "Spin creepage phi"))},
 }
+#: The second patch's inputs of the wear number, in ``wear_metrics``'s ``second_patch`` order.
+_SECOND_PATCH_WEAR = tuple(f"second_patch_{name}" for name in (
+    "creep_force_longitudinal", "creep_force_lateral", "spin_moment", "creepage_longitudinal",
+    "creepage_lateral", "creepage_spin", "normal_force"))
 
 
 @dataclass
@@ -365,8 +379,16 @@ def compute_metrics(output: Any, loaded: LoadedScenario) -> tuple[dict[str, Metr
         output.lateral_creep_force[keep], output.spin_moment[keep],
         output.longitudinal_creepage[keep], output.lateral_creepage[keep],
         output.spin_creepage[keep], output.normal_force[keep],
-        wear_coefficient=post.wear.wear_coefficient, hardness=post.wear.hardness)
+        wear_coefficient=post.wear.wear_coefficient, hardness=post.wear.hardness,
+        second_patch=_second_patch_wear(output, keep))
     return metrics, skipped
+
+
+def _second_patch_wear(output: Any, keep: np.ndarray) -> tuple | None:
+    """The second patch's wear inputs (two-point contact of models B/C), None without them
+    (other contacts, files written before they were stored)."""
+    values = [getattr(output, name, None) for name in _SECOND_PATCH_WEAR]
+    return None if any(v is None for v in values) else tuple(v[keep] for v in values)
 
 
 def shortest_wavelength(track: Any) -> float:
@@ -915,8 +937,10 @@ def _stored_output(h5: Any, path: str | Path) -> Any:
     for stored, attribute in _OUTPUT_FIELDS.items():
         setattr(output, attribute, result.per_wheel(stored))
     if result.has_two_point_contact:
+        group = result.h5[f"contact/{result.wheelsets[0]}/left"]
         for stored, (attribute, _, _) in _PATCH_FIELDS.items():
-            setattr(output, attribute, result.per_wheel(stored))
+            if stored in group:  # (older files lack the second patch's creep outputs)
+                setattr(output, attribute, result.per_wheel(stored))
     return output
 
 

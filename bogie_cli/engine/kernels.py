@@ -168,6 +168,12 @@ from bogie_cli.vehicle.codes import (  # noqa: F401  (re-exported for callers)
     N_CONTACT_OUT,
     N_CONTACT_PARAMS,
     N_TRACK_ROWS,
+    O2_FX,
+    O2_FY,
+    O2_MZ,
+    O2_SPIN,
+    O2_XIX,
+    O2_XIY,
     O_APPROACH,
     O_FL_ANGLE,
     O_FL_FX,
@@ -534,6 +540,16 @@ def _creep_forces(ktab, law, p, a, b, normal, xi, eta, phi, speed, c11, c22, c23
 @njit(cache=True)
 def _second_patch(ctab, ctg, ktab, law, flags, p, side, i, w, vx, vy, vz, vph, vth, vps, yaw,
                   dvl, dcroll, dal, dgd, kap, speed, r0, approach):
+    """:func:`_second_patch_full`'s forces, normal force, angle and normal approach (its
+    first seven values)."""
+    r = _second_patch_full(ctab, ctg, ktab, law, flags, p, side, i, w, vx, vy, vz, vph, vth,
+                           vps, yaw, dvl, dcroll, dal, dgd, kap, speed, r0, approach)
+    return r[0], r[1], r[2], r[3], r[4], r[5], r[6]
+
+
+@njit(cache=True, inline="always")
+def _second_patch_full(ctab, ctg, ktab, law, flags, p, side, i, w, vx, vy, vz, vph, vth, vps,
+                       yaw, dvl, dcroll, dal, dgd, kap, speed, r0, approach):
     """Second Hertz patch of one wheel (two-point contact: flange and tread, or two tread
     branches) from the table's second branch, once the wheel's approach closes its gap.
 
@@ -548,12 +564,15 @@ def _second_patch(ctab, ctg, ktab, law, flags, p, side, i, w, vx, vy, vz, vph, v
     approach/W2, continuous and 0 once the regions join).
 
     Returns fx, Y, Q, Mz about the vertical (rail on wheel, track axes) and the patch's
-    normal force and contact angle [N, N, N, N m, N, rad], and its normal approach [m].
+    normal force and contact angle [N, N, N, N m, N, rad], its normal approach [m], then its
+    lateral creep force in the contact plane [N], spin moment about its normal [N m] and its
+    creepages xi, eta [1] and spin [1/m] (what its wear number T gamma needs; the creepages
+    are 0 where the patch carries no load).
     """
     sigma = 1.0 - 2.0 * side
     reach = _val(ctab, CT2_W_L + side, i, w)
     if reach <= 0.0 or approach >= reach:
-        return 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0
+        return 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0
     d2 = _val(ctab, CT2_D_L + side, i, w)
     sin2, cos2 = math.sin(d2), math.cos(d2)
     r2 = _val(ctab, CT2_R_L + side, i, w)
@@ -580,7 +599,37 @@ def _second_patch(ctab, ctg, ktab, law, flags, p, side, i, w, vx, vy, vz, vph, v
         _val(ctab, CT2_C23_L + side, i, w), _val(ctab, CT2_C33_L + side, i, w))
     yy = fy * cos2 - sigma * n2 * sin2
     q = n2 * cos2 + sigma * fy * sin2
-    return fx, yy, q, mz * cos2, n2, d2, normal_approach
+    if n2 <= 0.0:
+        xi = eta = spin = 0.0
+    return fx, yy, q, mz * cos2, n2, d2, normal_approach, fy, mz, xi, eta, spin
+
+
+@njit(cache=True, inline="always")
+def _second_patch_wheel(ctab, ctg, ktab, law, flags, p, side, i, w, dz0, zrel, phrel, vx, vy,
+                        vz, vph, vth, vps, yaw, dvl, dcroll, dal, dgd, kap, speed, r0, force, b,
+                        px):
+    """Second patch of one wheel (``side`` 0 left, 1 right) inside
+    :func:`_elastic_table_contact`: its vertical approach at the branch's own lateral
+    position, the patch (:func:`_second_patch_full`) and its forces applied to the wheelset
+    body. Returns the patch's values (as :func:`_second_patch_full`, without Mz about the
+    vertical and the approach) and whether its normal approach exceeds ``C_DMAX``.
+    """
+    # The height line lies 1 m below where there is no branch, so this test is the only cost
+    # then.
+    a2 = dz0 + _val(ctab, CT2_H_L + side, i, w) - zrel - _val(ctab, CT2_Y_L + side, i, w) * phrel
+    if a2 <= 0.0:
+        return 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, False
+    x2, y2, q2, mz2, n2, d2, ap2, fy2, ms2, xi2, eta2, sp2 = _second_patch_full(
+        ctab, ctg, ktab, law, flags, p, side, i, w, vx, vy, vz, vph, vth, vps, yaw, dvl,
+        dcroll, dal, dgd, kap, speed, r0, a2)
+    if n2 > 0.0:
+        r2 = _val(ctab, CT2_R_L + side, i, w)
+        b2 = _val(ctab, CT2_Y_L + side, i, w)
+        _apply(force, b, 0, px, b2, -r2, x2)
+        _apply(force, b, 1, px, b2, -r2, y2)
+        _apply(force, b, 2, px, b2, -r2, q2)
+        force[6 * b + 5] += mz2
+    return x2, y2, q2, n2, d2, fy2, ms2, xi2, eta2, sp2, ap2 > p[C_DMAX]
 
 
 @njit(cache=True)
@@ -711,40 +760,17 @@ def _elastic_table_contact(coi, cof, bod, bst, ctab, ctg, ktab, c, speed, full, 
     _apply(force, b, 2, px, -br, -rr, qr - p[C_QS])
     force[6 * b + 5] += mzl * cos_l + mzr * cos_r
     # Second patches (two-point contact): a wheel's second branch touches once the wheel's
-    # vertical approach at the branch's own lateral position closes the branch's gap; the
-    # height line 1 m below where there is no branch keeps this test the only cost then.
-    a2l = dz0 + _val(ctab, CT2_H_L, il, wl) - zrel - _val(ctab, CT2_Y_L, il, wl) * phrel
-    a2r = dz0 + _val(ctab, CT2_H_L + 1, ir, wr) - zrel - _val(ctab, CT2_Y_L + 1, ir, wr) * phrel
-    n2l = n2r = 0.0
-    d2l = d2r = 0.0
-    y2l = y2r = q2l = q2r = 0.0
-    x2l = x2r = 0.0
-    if a2l > 0.0:
-        x2l, y2l, q2l, mz2, n2l, d2l, ap2 = _second_patch(
-            ctab, ctg, ktab, law, flags, p, 0, il, wl, vx, vy, vz, vph, vth, vps, mc[5], dvl,
-            dcroll, dal, dgd, kap, speed, r0, a2l)
-        if n2l > 0.0:
-            r2 = _val(ctab, CT2_R_L, il, wl)
-            b2 = _val(ctab, CT2_Y_L, il, wl)
-            _apply(force, b, 0, px, b2, -r2, x2l)
-            _apply(force, b, 1, px, b2, -r2, y2l)
-            _apply(force, b, 2, px, b2, -r2, q2l)
-            force[6 * b + 5] += mz2
-        if ap2 > p[C_DMAX]:
-            yabs = math.inf
-    if a2r > 0.0:
-        x2r, y2r, q2r, mz2, n2r, d2r, ap2 = _second_patch(
-            ctab, ctg, ktab, law, flags, p, 1, ir, wr, vx, vy, vz, vph, vth, vps, mc[5], dvl,
-            dcroll, dal, dgd, kap, speed, r0, a2r)
-        if n2r > 0.0:
-            r2 = _val(ctab, CT2_R_L + 1, ir, wr)
-            b2 = _val(ctab, CT2_Y_L + 1, ir, wr)
-            _apply(force, b, 0, px, b2, -r2, x2r)
-            _apply(force, b, 1, px, b2, -r2, y2r)
-            _apply(force, b, 2, px, b2, -r2, q2r)
-            force[6 * b + 5] += mz2
-        if ap2 > p[C_DMAX]:
-            yabs = math.inf
+    # vertical approach at the branch's own lateral position closes the branch's gap.
+    x2l, y2l, q2l, n2l, d2l, fy2l, mz2l, xi2l, eta2l, sp2l, deep = _second_patch_wheel(
+        ctab, ctg, ktab, law, flags, p, 0, il, wl, dz0, zrel, phrel, vx, vy, vz, vph, vth, vps,
+        mc[5], dvl, dcroll, dal, dgd, kap, speed, r0, force, b, px)
+    if deep:
+        yabs = math.inf
+    x2r, y2r, q2r, n2r, d2r, fy2r, mz2r, xi2r, eta2r, sp2r, deep = _second_patch_wheel(
+        ctab, ctg, ktab, law, flags, p, 1, ir, wr, dz0, zrel, phrel, vx, vy, vz, vph, vth, vps,
+        mc[5], dvl, dcroll, dal, dgd, kap, speed, r0, force, b, px)
+    if deep:
+        yabs = math.inf
     if record:
         out = cout[c]
         # Y and Q are the wheel's totals (EN 14363); N, the creep forces and creepages are
@@ -755,6 +781,8 @@ def _elastic_table_contact(coi, cof, bod, bst, ctab, ctg, ktab, c, speed, full, 
         out[1, O_APPROACH] = appr
         out[0, O_N2] = n2l
         out[1, O_N2] = n2r
+        _record_second_patch(out, 0, x2l, fy2l, mz2l, xi2l, eta2l, sp2l)
+        _record_second_patch(out, 1, x2r, fy2r, mz2r, xi2r, eta2r, sp2r)
         if n2l > 0.0 and d2l > dl:
             _record_flange(out, 0, n2l, y2l, q2l, d2l, x2l)
         else:
@@ -764,6 +792,17 @@ def _elastic_table_contact(coi, cof, bod, bst, ctab, ctg, ktab, c, speed, full, 
         else:
             _record_flange(out, 1, nr, yyr - ffr, qr, dr, fxr)
     return yabs
+
+
+@njit(cache=True, inline="always")
+def _record_second_patch(out, side, fx, fy, mz, xi, eta, spin):
+    """Store the second patch's creep forces and creepages of one wheel (``O2_*`` columns)."""
+    out[side, O2_FX] = fx
+    out[side, O2_FY] = fy
+    out[side, O2_MZ] = mz
+    out[side, O2_XIX] = xi
+    out[side, O2_XIY] = eta
+    out[side, O2_SPIN] = spin
 
 
 @njit(cache=True, inline="always")

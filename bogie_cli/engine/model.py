@@ -243,6 +243,15 @@ class SimulationOutput:
         Contact angle of the flange patch [rad].
     flange_patch_longitudinal_creep_force : ndarray (n, n_wheelsets, 2) or None
         Longitudinal creep force of the flange patch [N].
+    second_patch_creep_force_longitudinal, second_patch_creep_force_lateral : ndarray (n,
+        n_wheelsets, 2) or None
+        Creep forces F_xi, F_eta of the second patch in its contact plane [N].
+    second_patch_spin_moment : ndarray (n, n_wheelsets, 2) or None
+        Spin moment of the second patch about its normal [N m].
+    second_patch_creepage_longitudinal, second_patch_creepage_lateral,
+    second_patch_creepage_spin : ndarray (n, n_wheelsets, 2) or None
+        Creepages of the second patch [1, 1, 1/m] (0 where it carries no load): with its creep
+        forces, its share of the wear number T gamma (thesis Eq. 14).
     static_axle_load : float
         Static vertical axle load [N].
     total_mass : float
@@ -291,6 +300,12 @@ class SimulationOutput:
     flange_patch_vertical_force: np.ndarray | None = None
     flange_patch_contact_angle: np.ndarray | None = None
     flange_patch_longitudinal_creep_force: np.ndarray | None = None
+    second_patch_creep_force_longitudinal: np.ndarray | None = None
+    second_patch_creep_force_lateral: np.ndarray | None = None
+    second_patch_spin_moment: np.ndarray | None = None
+    second_patch_creepage_longitudinal: np.ndarray | None = None
+    second_patch_creepage_lateral: np.ndarray | None = None
+    second_patch_creepage_spin: np.ndarray | None = None
 
     def dof(self, name: str) -> np.ndarray:
         """Displacement history of a named DOF, e.g. ``"wheelset_0/lateral_displacement"``."""

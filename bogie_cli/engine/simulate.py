@@ -20,6 +20,12 @@ from bogie_cli.vehicle.codes import (
     C_BRAIL,
     CM_ELASTIC_TABLE,
     N_CONTACT_OUT,
+    O2_FX,
+    O2_FY,
+    O2_MZ,
+    O2_SPIN,
+    O2_XIX,
+    O2_XIY,
     O_APPROACH,
     O_FL_ANGLE,
     O_FL_FX,
@@ -263,7 +269,13 @@ def _output(model: AssembledModel, speed: float, s0: float, t0: float, times, st
             flange_patch_lateral_force=c[..., O_FL_Y].copy(),
             flange_patch_vertical_force=c[..., O_FL_Q].copy(),
             flange_patch_contact_angle=c[..., O_FL_ANGLE].copy(),
-            flange_patch_longitudinal_creep_force=c[..., O_FL_FX].copy())
+            flange_patch_longitudinal_creep_force=c[..., O_FL_FX].copy(),
+            second_patch_creep_force_longitudinal=c[..., O2_FX].copy(),
+            second_patch_creep_force_lateral=c[..., O2_FY].copy(),
+            second_patch_spin_moment=c[..., O2_MZ].copy(),
+            second_patch_creepage_longitudinal=c[..., O2_XIX].copy(),
+            second_patch_creepage_lateral=c[..., O2_XIY].copy(),
+            second_patch_creepage_spin=c[..., O2_SPIN].copy())
     return SimulationOutput(
         **patch,
         time=times[:n] - t0,

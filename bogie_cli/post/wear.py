@@ -186,7 +186,8 @@ def wear_metrics(time: np.ndarray, speed: np.ndarray | float,
                  creepage_lateral: np.ndarray, creepage_spin: np.ndarray,
                  normal_force: np.ndarray,
                  wear_coefficient: float | np.ndarray = DEFAULT_WEAR_COEFFICIENT,
-                 hardness: float = DEFAULT_HARDNESS) -> dict[str, Metric]:
+                 hardness: float = DEFAULT_HARDNESS,
+                 second_patch: tuple | None = None) -> dict[str, Metric]:
     """Wear metrics of a run: Gamma_w (thesis Eq. 16), dissipated energy and Archard volume.
 
     Parameters
@@ -209,6 +210,11 @@ def wear_metrics(time: np.ndarray, speed: np.ndarray | float,
         Archard k [1].
     hardness : float
         Archard H [Pa].
+    second_patch : tuple of array_like or None
+        A second contact patch per wheel (two-point contact): its F_xi, F_eta [N], M [N m],
+        nu_xi, nu_eta [1], phi [1/m] and N [N], each shaped like the creep forces. Its T gamma
+        adds to its wheel's before the rms and its Archard volume to the wheel's, as the
+        ECF-A post-processor sums the contacts of a wheel.
 
     Returns
     -------
@@ -227,12 +233,22 @@ def wear_metrics(time: np.ndarray, speed: np.ndarray | float,
     e = wear_number(fx, arrays["creep_force_lateral"], arrays["spin_moment"],
                     arrays["creepage_longitudinal"], arrays["creepage_lateral"],
                     arrays["creepage_spin"])
+    patches = [arrays]
+    if second_patch is not None:
+        second = {name: _wheel_array(value, f"second_patch_{name}", shape) for name, value in zip(
+            ("fx", "creep_force_lateral", "spin_moment", "creepage_longitudinal",
+             "creepage_lateral", "creepage_spin", "normal_force"), second_patch, strict=True)}
+        e = e + wear_number(second["fx"], second["creep_force_lateral"], second["spin_moment"],
+                            second["creepage_longitudinal"], second["creepage_lateral"],
+                            second["creepage_spin"])
+        patches.append(second)
     wheels = [f"wheelset{i}_{side}" for i in range(shape[1]) for side in ("left", "right")]
     per_wheel = energy_rms(t, e)
     total = float(energy_rms(t, e.sum(axis=(1, 2))))
     energy = _trapezoid(v[:, None, None] * e, t)
-    volume = archard_volume(t, v, arrays["normal_force"], arrays["creepage_longitudinal"],
-                            arrays["creepage_lateral"], wear_coefficient, hardness)
+    volume = sum(archard_volume(t, v, patch["normal_force"], patch["creepage_longitudinal"],
+                                patch["creepage_lateral"], wear_coefficient, hardness)
+                 for patch in patches)
 
     def per(values: np.ndarray) -> dict[str, float]:
         return dict(zip(wheels, map(float, values.ravel()), strict=True))

@@ -72,7 +72,11 @@ O_APPROACH = 10  # normal approach (penetration) of the elastic contact [m]
 # patch carries the wheel): its normal force [N], lateral and vertical forces Y, Q [N],
 # contact angle [rad] and longitudinal creep force [N].
 O_N2, O_FL_N, O_FL_Y, O_FL_Q, O_FL_ANGLE, O_FL_FX = 11, 12, 13, 14, 15, 16
-N_CONTACT_OUT = 17
+# The second patch's creep forces in its contact plane [N], spin moment about its normal
+# [N m] and creepages [1, 1, 1/m] (0 where it carries no load), for its share of the wear
+# number T gamma (thesis Eq. 14).
+O2_FX, O2_FY, O2_MZ, O2_XIX, O2_XIY, O2_SPIN = 17, 18, 19, 20, 21, 22
+N_CONTACT_OUT = 23
 
 # Status codes of a run.
 ST_OK, ST_NAN, ST_LATERAL = 0, 1, 2

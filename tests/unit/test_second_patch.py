@@ -144,3 +144,28 @@ def test_spin_of_the_flange_patch_follows_its_contact_angle():
     fy = -8.2e10 * c**3 * C23 * spin
     assert y1 - y0 == pytest.approx(fy * math.cos(ANGLE), rel=1e-10)
     assert q1 - q0 == pytest.approx(fy * math.sin(ANGLE), rel=1e-10)
+
+
+def test_wear_outputs_of_the_patch_are_its_creep_forces_and_creepages():
+    # Reference: thesis Eq. 14 with Kalker's linear theory on the patch's own ellipse. With no
+    # lateral motion and no spin only the longitudinal creepage of its radius is left, xi =
+    # -(r2 - r0)/r0, so T gamma = |F_xi xi| = f11 xi^2 (f11 = G c^2 C11, c = sqrt(ab) of the
+    # patch's load). Exact to round-off (the same expressions in another order).
+    from bogie_cli.engine.kernels import _second_patch_full
+
+    ctab, ctg = _table(0)
+    r = _second_patch_full(ctab, ctg, KALKER_TABLE_E3, LAW_LINEAR, 0, _params(), 0, 0, 0.5,
+                           0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, SPEED, R0,
+                           1e-5)
+    fx, normal = r[0], r[4]
+    fy, mz, xi, eta, spin = r[7:]
+    c = math.sqrt(A1 * B1) * normal ** (1.0 / 3.0)
+    f11 = 8.2e10 * c * c * C11
+    assert xi == pytest.approx(-(RADIUS - R0) / R0, rel=1e-14)
+    assert (eta, spin, fy, mz) == (0.0, 0.0, 0.0, 0.0)
+    assert abs(fx * xi) + abs(fy * eta) + abs(mz * spin) == pytest.approx(
+        f11 * xi * xi, rel=1e-12)
+    # A patch that carries no load (regions joined) reports no creepage either.
+    assert _second_patch_full(ctab, ctg, KALKER_TABLE_E3, LAW_LINEAR, 0, _params(), 0, 0, 0.5,
+                              0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, SPEED,
+                              R0, 2 * REACH)[7:] == (0.0,) * 5
