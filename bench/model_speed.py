@@ -4,7 +4,8 @@
 yaw dampers and hunts at that speed, runs the same track at 180 km/h as well), one core, the
 automatic time step; the contact tables are built once before timing. Also the ratio of each to
 model A in the same run, and a batch of 16 model C designs through ``run_batch`` in one and in
-two processes (throughput ratio). Never asserts.
+two processes (throughput ratio), beside the same ratio of a compute-only loop (the machine's
+own two-process scaling, the ceiling of the batch's). Never asserts.
 
 Real-time factors are printed from wall time and from CPU time (process time of the timed
 run, which a loaded machine disturbs less: wall time includes waiting for a core).
@@ -81,6 +82,44 @@ def _batch(count: int, start_at: float = 0.0) -> tuple[float, float]:
     return start, time.time()
 
 
+def _compute_only(iterations: int, start_at: float = 0.0) -> tuple[float, float]:
+    """A compiled loop with no memory traffic (a dependent chain of sqrt and divisions), timed
+    as ``_batch``: its two-process ratio is the machine's own scaling (shared physical cores,
+    clock boost with one core busy), the ceiling for the batch's ratio."""
+    import math
+
+    from numba import njit
+
+    @njit(cache=False)
+    def chain(n):
+        s = 0.0
+        x = 1.0
+        for _ in range(n):
+            x = x * 1.0000001 + 1e-9
+            s += math.sqrt(x) / (1.0 + x)
+        return s
+
+    chain(10)
+    while time.time() < start_at:
+        time.sleep(0.001)
+    start = time.time()
+    chain(iterations)
+    return start, time.time()
+
+
+def _two_process_ratio(fn, count: int, warm: int) -> tuple[float, float]:
+    """(one process, two processes) wall time of ``fn(count)`` vs ``fn(count // 2)`` twice."""
+    fn(warm)
+    begin, end = fn(count)
+    one = end - begin
+    with ProcessPoolExecutor(2) as pool:
+        list(pool.map(fn, [warm, warm]))  # warm both workers
+        # Both workers set up, then start at the same instant, 2 s from now.
+        spans = list(pool.map(fn, [count // 2] * 2, [time.time() + 2.0] * 2))
+        two = max(e for _, e in spans) - min(b for b, _ in spans)
+    return one, two
+
+
 def main() -> None:
     os.environ.setdefault("NUMBA_CACHE_DIR", str(REPO / ".numba_cache"))
     import bogie_cli
@@ -96,16 +135,13 @@ def main() -> None:
               f"in {wall:6.2f} s "
               f"(CPU {cpu:6.2f} s), real-time factor {rtf:7.1f} (CPU {simulated / cpu:7.1f}; "
               f"{rtf / base:5.2f} x model A), status {status}")
-    _batch(1)  # compile the batch kernel
-    begin, end = _batch(16)
-    one = end - begin
-    with ProcessPoolExecutor(2) as pool:
-        list(pool.map(_batch, [1, 1]))  # warm both workers
-        # Both workers set up, then start at the same instant, 2 s from now.
-        spans = list(pool.map(_batch, [8, 8], [time.time() + 2.0] * 2))
-        two = max(e for _, e in spans) - min(b for b, _ in spans)
+    one, two = _two_process_ratio(_batch, 16, 1)
     print(f"batch of 16 model C designs, 500 m: one process {one:.2f} s, two processes "
           f"{two:.2f} s, throughput ratio {one / two:.2f}")
+    one, two = _two_process_ratio(_compute_only, 400_000_000, 1000)
+    print(f"compute-only loop (the machine's own two-process scaling, no memory traffic): "
+          f"one process {one:.2f} s, two processes {two:.2f} s, ratio {one / two:.2f}; load "
+          f"average {os.getloadavg()[0]:.1f}")
 
 
 if __name__ == "__main__":

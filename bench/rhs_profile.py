@@ -84,6 +84,7 @@ def _profiled_rhs(t, x, speed, m, dx, cout, eout, record, work, mask):
     gen = work[o1 + 36: o1 + 36 + ndof]
     o2 = o1 + 36 + ndof
     stv = work[o2: o2 + nst * N_TRACK_ROWS].reshape((nst, N_TRACK_ROWS))
+    stage = work[o2 + nst * N_TRACK_ROWS:]
     bst = m.bst
     bod = m.bod
     for k in range(6 * nb):
@@ -125,7 +126,7 @@ def _profiled_rhs(t, x, speed, m, dx, cout, eout, record, work, mask):
     if mask & 8:
         K._element_forces(m.eli, m.elf, m.ftab, m.ftab_n, ndof, m.eidx, m.ecoef, m.etps,
                           m.etpr, m.etpc, m.etvs, m.etvr, m.etvc, x, speed, full, fullv, stv,
-                          force, dx, eout, record, m.ctl_i, m.ctl_f)
+                          force, dx, eout, record, m.ctl_i, m.ctl_f, stage)
     ymax = 0.0
     if mask & 16:
         for c in range(m.coi.shape[0]):

@@ -503,7 +503,7 @@ def _record_contact(out, yyl, yyr, ql, qr, fxl, fxr, fyl, fyr, mzl, mzr, xil, xi
     out[1, O_YREL] = yr
 
 
-@njit(cache=True)
+@njit(cache=True, _nrt=False)
 def _creep_forces(ktab, law, p, a, b, normal, xi, eta, phi, speed, c11, c22, c23, c33):
     """Creep forces of one contact from its own Hertz ellipse [N, N, N m].
 
@@ -547,7 +547,9 @@ def _second_patch(ctab, ctg, ktab, law, flags, p, side, i, w, vx, vy, vz, vph, v
     return r[0], r[1], r[2], r[3], r[4], r[5], r[6]
 
 
-@njit(cache=True, inline="always")
+# (Not inlined: it runs only while a second branch touches, and inlined twice into
+# _elastic_table_contact it made the contact slower on every step.)
+@njit(cache=True, _nrt=False)
 def _second_patch_full(ctab, ctg, ktab, law, flags, p, side, i, w, vx, vy, vz, vph, vth, vps,
                        yaw, dvl, dcroll, dal, dgd, kap, speed, r0, approach):
     """Second Hertz patch of one wheel (two-point contact: flange and tread, or two tread
@@ -632,7 +634,7 @@ def _second_patch_wheel(ctab, ctg, ktab, law, flags, p, side, i, w, dz0, zrel, p
     return x2, y2, q2, n2, d2, fy2, ms2, xi2, eta2, sp2, ap2 > p[C_DMAX]
 
 
-@njit(cache=True)
+@njit(cache=True, _nrt=False)
 def _elastic_table_contact(coi, cof, bod, bst, ctab, ctg, ktab, c, speed, full, fullv, stv,
                            force, mc, cout, record):
     """Real-profile wheel-rail contact with elastic (Hertzian) normal contact per wheel.
