@@ -46,11 +46,12 @@ def stored(tmp_path_factory):
     time = outcome.output.time
     distance = outcome.output.distance if distance is None else distance
     keep = distance >= distance[0] + loaded.config.post.settle_distance
-    return outcome, main, second, time, keep, float(outcome.output.speed), loaded.config.post.wear
+    return (outcome, main, second, time, keep, float(outcome.output.speed),
+            loaded.config.post.wear, path)
 
 
 def test_second_patch_carries_load_in_the_curve(stored):
-    _, _, second, _, keep, _, _ = stored
+    _, _, second, _, keep, _, _, _ = stored
     # Not round-off: a second patch of a few hundred newtons, sliding on its own creepage.
     assert second["normal_force"][keep].max() > 300.0
     assert np.abs(second["creepage_longitudinal"][keep]).max() > 1e-3
@@ -61,7 +62,7 @@ def test_in_loop_wear_is_the_sum_over_both_patches_of_the_stored_outputs(stored)
     # trapezoidal rule over the kept samples), the dissipated energy (integral of V T gamma)
     # and Archard (Eq. 13) per patch with ds = V |(nu_xi, nu_eta)| dt; recomputed here from
     # the stored datasets with numpy. Tolerance 1e-12: the same sums in another order.
-    outcome, main, second, time, keep, speed, wear = stored
+    outcome, main, second, time, keep, speed, wear, _ = stored
     t = time[keep]
     e = _tgamma({k: v[keep] for k, v in main.items()}) + _tgamma(
         {k: v[keep] for k, v in second.items()})
@@ -93,3 +94,15 @@ def test_in_loop_wear_is_the_sum_over_both_patches_of_the_stored_outputs(stored)
     main_only = _tgamma({k: v[keep] for k, v in main.items()}).sum(axis=(1, 2))
     assert np.sum(integral(speed * e)) > (1.0 + 2e-5) * float(
         np.sum(0.5 * (main_only[1:] + main_only[:-1]) * dt[:, 0, 0]) * speed)
+
+
+def test_post_processing_the_file_gives_the_run_s_wear_metrics(stored):
+    # `bogie post` recomputes the metrics from the stored file: with the second patch's
+    # datasets read back it gives the run's wear metrics (same arrays, same arithmetic).
+    from bogie_cli.simulation import postprocess_file
+
+    outcome, *_, path = stored
+    values = postprocess_file(path)["metrics"]
+    for name in ("energy_rms", "energy_rms_total", "dissipated_energy", "archard_volume"):
+        assert values[f"wear.{name}"] == pytest.approx(outcome.metrics[f"wear.{name}"].value,
+                                                       rel=1e-12)
