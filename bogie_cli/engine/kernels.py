@@ -652,7 +652,8 @@ def _elastic_table_contact(coi, cof, bod, bst, ctab, ctg, ktab, c, speed, full, 
     where the table has a second branch for a wheel (rows ``CT2_*``), a second Hertz patch
     (:func:`_second_patch`) adds its forces once the wheel's approach at the branch's own
     lateral position closes the branch's gap; the recorded Y and Q are the wheel's totals,
-    N, the creep forces and creepages the main patch's.
+    N, the creep forces and creepages the main patch's, and the second patch's creep forces
+    and creepages have columns of their own (``O2_*``, for its share of the wear number).
 
     Returns the larger |lateral displacement of a wheel relative to its rail| [m], or +inf
     when a wheel's normal approach exceeds ``C_DMAX`` (the table no longer describes it).
