@@ -58,8 +58,9 @@ def _one(path: str, speed: float) -> tuple[float, float, float, str, int, float]
     return config.run_duration, wall, cpu, out.status, model.ndof, step
 
 
-def _batch(count: int, start_at: float = 0.0) -> tuple[float, float]:
-    """Run ``count`` model C designs in one ``run_batch``; (start, end) wall-clock times [s].
+def _batch(count: int, start_at: float = 0.0) -> tuple[float, float, float]:
+    """Run ``count`` model C designs in one ``run_batch``; (start, end) wall-clock times and
+    the CPU time of the run [s].
 
     The scenario is loaded and the model built before the clock starts; with ``start_at``
     (a ``time.time()`` instant) the run waits for it, so that the workers of the two-process
@@ -77,12 +78,13 @@ def _batch(count: int, start_at: float = 0.0) -> tuple[float, float]:
     while time.time() < start_at:
         time.sleep(0.001)
     start = time.time()
+    cpu = time.process_time()
     run_batch(models, loaded.config.speed, loaded.config.run_duration, loaded.config.solver,
               start_distance=0.0)
-    return start, time.time()
+    return start, time.time(), time.process_time() - cpu
 
 
-def _compute_only(iterations: int, start_at: float = 0.0) -> tuple[float, float]:
+def _compute_only(iterations: int, start_at: float = 0.0) -> tuple[float, float, float]:
     """A compiled loop with no memory traffic (a dependent chain of sqrt and divisions), timed
     as ``_batch``: its two-process ratio is the machine's own scaling (shared physical cores,
     clock boost with one core busy), the ceiling for the batch's ratio."""
@@ -103,21 +105,23 @@ def _compute_only(iterations: int, start_at: float = 0.0) -> tuple[float, float]
     while time.time() < start_at:
         time.sleep(0.001)
     start = time.time()
+    cpu = time.process_time()
     chain(iterations)
-    return start, time.time()
+    return start, time.time(), time.process_time() - cpu
 
 
-def _two_process_ratio(fn, count: int, warm: int) -> tuple[float, float]:
-    """(one process, two processes) wall time of ``fn(count)`` vs ``fn(count // 2)`` twice."""
+def _two_process_ratio(fn, count: int, warm: int) -> tuple[float, float, float, float]:
+    """Wall times of ``fn(count)`` in one process and of ``fn(count // 2)`` in each of two at
+    once, and the CPU times: the one process's and the larger worker's. The CPU ratio is what
+    two free cores would give (wall times include waiting for a core on a loaded machine)."""
     fn(warm)
-    begin, end = fn(count)
-    one = end - begin
+    begin, end, cpu_one = fn(count)
     with ProcessPoolExecutor(2) as pool:
         list(pool.map(fn, [warm, warm]))  # warm both workers
         # Both workers set up, then start at the same instant, 2 s from now.
         spans = list(pool.map(fn, [count // 2] * 2, [time.time() + 2.0] * 2))
-        two = max(e for _, e in spans) - min(b for b, _ in spans)
-    return one, two
+    two = max(e for _, e, _ in spans) - min(b for b, _, _ in spans)
+    return end - begin, two, cpu_one, max(c for _, _, c in spans)
 
 
 def main() -> None:
@@ -135,13 +139,14 @@ def main() -> None:
               f"in {wall:6.2f} s "
               f"(CPU {cpu:6.2f} s), real-time factor {rtf:7.1f} (CPU {simulated / cpu:7.1f}; "
               f"{rtf / base:5.2f} x model A), status {status}")
-    one, two = _two_process_ratio(_batch, 16, 1)
-    print(f"batch of 16 model C designs, 500 m: one process {one:.2f} s, two processes "
-          f"{two:.2f} s, throughput ratio {one / two:.2f}")
-    one, two = _two_process_ratio(_compute_only, 400_000_000, 1000)
-    print(f"compute-only loop (the machine's own two-process scaling, no memory traffic): "
-          f"one process {one:.2f} s, two processes {two:.2f} s, ratio {one / two:.2f}; load "
-          f"average {os.getloadavg()[0]:.1f}")
+    for label, fn, count, warm in (
+            ("batch of 16 model C designs, 500 m", _batch, 16, 1),
+            ("compute-only loop (no memory traffic: the machine's own scaling)", _compute_only,
+             400_000_000, 1000)):
+        one, two, cpu_one, cpu_two = _two_process_ratio(fn, count, warm)
+        print(f"{label}: one process {one:.2f} s, two processes {two:.2f} s, throughput ratio "
+              f"{one / two:.2f} (CPU: one {cpu_one:.2f} s, slower worker {cpu_two:.2f} s, ratio "
+              f"{cpu_one / cpu_two:.2f}); load average {os.getloadavg()[0]:.1f}")
 
 
 if __name__ == "__main__":
