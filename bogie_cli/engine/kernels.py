@@ -547,8 +547,8 @@ def _second_patch(ctab, ctg, ktab, law, flags, p, side, i, w, vx, vy, vz, vph, v
     return r[0], r[1], r[2], r[3], r[4], r[5], r[6]
 
 
-# (Not inlined: it runs only while a second branch touches, and inlined twice into
-# _elastic_table_contact it made the contact slower on every step.)
+# (Not inlined: it runs only while a second branch touches; inlined twice it would grow
+# _elastic_table_contact by two copies of a body that most evaluations skip.)
 @njit(cache=True, _nrt=False)
 def _second_patch_full(ctab, ctg, ktab, law, flags, p, side, i, w, vx, vy, vz, vph, vth, vps,
                        yaw, dvl, dcroll, dal, dgd, kap, speed, r0, approach):
