@@ -14,9 +14,11 @@ export NUMBA_CACHE_DIR ?= $(CURDIR)/.numba_cache
 # `make setup EXTRAS=dev`.
 EXTRAS ?= dev,cluster
 # The numba kernels are compiled once into NUMBA_CACHE_DIR by the warm-up; it runs again only
-# when a kernel source changes. The old cache is removed first: numba keys a cached function on
-# its own file only, so a kernel compiled with a callee of another file (control/dampers.py,
-# contact/polach.py ...) would keep the callee's old code after that file alone changed.
+# when a kernel source changes. numba keys a cached function on its own file only, so the
+# package keeps its compiled code in NUMBA_CACHE_DIR/src-<key>, keyed by every source compiled
+# code depends on (bogie_cli/numba_cache.py; a callee's edit is never run stale); the warm-up
+# removes the folders of other source states, and old cache files are deleted first to bound
+# the folder's size.
 WARM := $(NUMBA_CACHE_DIR)/.warm
 KERNEL_SOURCES := $(wildcard bogie_cli/engine/*.py bogie_cli/contact/*.py bogie_cli/control/*.py \
 	bogie_cli/vehicle/*.py bogie_cli/benchmarks/*.py bogie_cli/studies/problems.py)

@@ -21,6 +21,7 @@ import contextlib
 import hashlib
 import io
 import os
+import shutil
 import sys
 import tempfile
 import time
@@ -226,6 +227,10 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("-v", "--verbose", action="count", default=0,
                         help="stage times and per-function compile times (-vv: every function)")
     args = parser.parse_args(argv)
+    from bogie_cli.numba_cache import stale_folders
+
+    for folder in stale_folders():  # compiled code of other source states: never loaded again
+        shutil.rmtree(folder, ignore_errors=True)
     cold = is_cold(ENGINE_MODULES) or is_cold(CONTACT_MODULES)
     print(f"bogie warm-up: {'compiling the numba kernels into' if cold else 'checking'} "
           f"{os.environ.get('NUMBA_CACHE_DIR') or 'the __pycache__ folders'}", file=sys.stderr)
