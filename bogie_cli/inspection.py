@@ -9,7 +9,8 @@ from bogie_cli.io.hdf5 import reading
 from bogie_cli.results import DIMENSIONLESS, SimulationResult, SweepResult, open_result
 
 #: Root attributes of a run shown in its summary.
-RUN_ATTRIBUTES = ("scenario_name", "vehicle_model", "speed", "distance_run", "duration_run")
+RUN_ATTRIBUTES = ("scenario_name", "vehicle_model", "speed", "distance_run", "duration_run",
+                  "time_step", "time_step_note")
 
 
 def summarize_file(path: str | Path) -> dict[str, Any]:

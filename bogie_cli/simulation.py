@@ -131,6 +131,11 @@ class RunOutcome:
         The sampled track the run used.
     model : AssembledModel
         The assembled vehicle on the track the run used.
+    time_step : float
+        Integration step the stored run used [s].
+    time_step_note : str
+        Set when a run with the automatic step failed and was repeated at half of it
+        (:func:`run_scenario`): the first run's step and reason.
     """
 
     output: Any
@@ -140,6 +145,8 @@ class RunOutcome:
     skipped: dict[str, str] = field(default_factory=dict)
     track: Any = None
     model: Any = None
+    time_step: float = math.nan
+    time_step_note: str = ""
 
     @property
     def topology(self) -> Any:
@@ -661,21 +668,40 @@ def run_scenario(loaded: LoadedScenario, phase: Any = None,
     phase("integrating", {**estimate, "duration": float(config.run_duration),
                           "speed": float(config.speed), "start_time": 0.0})
     solver = config.solver
-    if solver.time_step is None and "time_step" in estimate:
+    automatic = solver.time_step is None and "time_step" in estimate
+    if automatic:
         # The automatic step preflight has just computed from the model's eigenvalues: the
         # engine would repeat the same analysis (a study pays it once per design, not twice).
         solver = solver.model_copy(update={"time_step": estimate["time_step"]})
-    output = run_simulation(model, config.speed, config.run_duration, solver,
-                            start_distance=0.0, initial_state=initial_state_for(loaded, model),
-                            on_divergence="return",
-                            shortest_wavelength=shortest_wavelength(config.track),
-                            progress=progress)
+
+    def integrate(settings: Any) -> Any:
+        return run_simulation(model, config.speed, config.run_duration, settings,
+                              start_distance=0.0, initial_state=initial_state_for(loaded, model),
+                              on_divergence="return",
+                              shortest_wavelength=shortest_wavelength(config.track),
+                              progress=progress)
+
+    output = integrate(solver)
+    note = ""
+    if output.status != "ok" and automatic:
+        # The automatic step is chosen from the model linearised at rest (engine.step_size);
+        # creep coefficients grow with the dynamic wheel load, so a run can leave RK4's
+        # stability region where the linearisation did not (seen once in 606 Paper D model C
+        # runs: wheel lift at 0.4 s with 1 ms, a normal run with 0.5 and 0.25 ms). Such a
+        # failure is numerical, a physical one (climb, lift while hunting) repeats at any
+        # step: the run is repeated once at half the step, and the result says so.
+        first_step, first_reason = float(solver.time_step), output.reason
+        solver = solver.model_copy(update={"time_step": first_step / 2.0})
+        output = integrate(solver)
+        note = (f"repeated at {float(solver.time_step):.6g} s: with the automatic step "
+                f"{first_step:.6g} s the run failed ({first_reason})")
+    step = float(solver.time_step) if solver.time_step is not None else math.nan
     if output.status != "ok":
         return RunOutcome(output, {}, "failed", output.reason, {"all": "run diverged"}, tables,
-                          model)
+                          model, step, note)
     phase("post-processing", {})
     metrics, skipped = compute_metrics(output, loaded)
-    outcome = RunOutcome(output, metrics, "ok", "", skipped, tables, model)
+    outcome = RunOutcome(output, metrics, "ok", "", skipped, tables, model, step, note)
     if config.post.wear_ecfa:
         from bogie_cli.wear_in_run import add_ecfa_wear
 
@@ -879,6 +905,11 @@ def write_result(path: str | Path, loaded: LoadedScenario, outcome: RunOutcome) 
         h5.attrs["speed"] = float(config.speed)
         h5.attrs["speed_units"] = "m/s"
         h5.attrs["seed"] = int(config.seed)
+        if math.isfinite(outcome.time_step):
+            h5.attrs["time_step"] = outcome.time_step
+            h5.attrs["time_step_units"] = "s"
+        if outcome.time_step_note:
+            h5.attrs["time_step_note"] = outcome.time_step_note
         if len(outcome.output.time):
             h5.attrs["distance_run"] = float(outcome.output.distance[-1]
                                              - outcome.output.distance[0])
