@@ -107,6 +107,8 @@ def all_command(
     work_dir: Path = typer.Option(None, "--work-dir",
                                   help="Folder for plan/part/runs files (default <output>.work)."),
     quiet: bool = typer.Option(False, "--quiet", "-q", help="No progress bar or lines."),
+    retry_failed: bool = typer.Option(False, "--retry-failed",
+                                      help="Re-run the failed rows of a resumed study."),
 ) -> None:
     """Plan, run, merge and analyze a study on this machine (resumes an interrupted run)."""
     from bogie_cli.cli.common import announce_compile
@@ -122,7 +124,8 @@ def all_command(
         announce_compile()
     with study_progress(f"gsa {study.name}", not quiet, lambda: _planned_runs(work / "plan.h5")):
         results = run_study(study, output, jobs=jobs, scheduler=scheduler,
-                            scheduler_file=scheduler_file, work_dir=work_dir)
+                            scheduler_file=scheduler_file, work_dir=work_dir,
+                            retry_failed=retry_failed)
     _print_results(_with_names(results, names), results.get("_runs"))
     typer.echo(f"wrote {output}")
 

@@ -659,12 +659,15 @@ def write_analysis(output: str | Path, runs: Plan, design, results: dict,
 
 def run_study(study_path: str | Path, output: str | Path, jobs: int = 1,
               scheduler: str | None = None, scheduler_file: str | Path | None = None,
-              work_dir: str | Path | None = None, warn_stream="stderr") -> dict:
+              work_dir: str | Path | None = None, warn_stream="stderr",
+              retry_failed: bool = False) -> dict:
     """Plan, run, merge and analyze on one machine (``bogie gsa STUDY -o gsa.h5``).
 
     Intermediate files go to ``work_dir`` (default ``<output stem>.work`` beside the output), so
     an interrupted study resumes where it stopped when the study file is unchanged. An M-DRM
     study that escalates to Sobol' runs its second stage the same way in ``work_dir/escalated``.
+    ``retry_failed`` runs the failed rows of the resumed part again (e.g. after a fix in the
+    tool; the same inputs give the same result otherwise).
 
     Returns
     -------
@@ -684,7 +687,7 @@ def run_study(study_path: str | Path, output: str | Path, jobs: int = 1,
         if part_path.exists():
             part_path.unlink()
     run_shard(plan_path, part_path, (0, 1), jobs=jobs, scheduler=scheduler,
-              scheduler_file=scheduler_file)
+              scheduler_file=scheduler_file, retry_failed=retry_failed)
     merge_parts([part_path], runs_path, plan_path)
     total = info["runs"]
     escalated_runs = None

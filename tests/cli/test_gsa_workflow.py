@@ -162,3 +162,26 @@ def test_summary_plots_top_and_alias(tmp_path):
     assert top_variables(tmp_path / "gsa.h5", 1, "y")[0]["path"] == "x3"
     with pytest.raises(InputError, match="no output"):
         top_variables(tmp_path / "gsa.h5", 1, "comfort.nmv")
+
+
+def test_one_machine_study_retries_failed_rows(tmp_path, study):
+    # The analysis refuses a runs table with failed rows and says to rerun with --retry-failed;
+    # the one-machine command (bogie gsa STUDY) takes that option too, re-runs only those rows
+    # and then gives the indices of a clean run.
+    output = tmp_path / "g.h5"
+    _invoke("gsa", study, "-o", output)
+    reference = read_gsa(output)
+    part = tmp_path / "g.work" / "part_0.h5"
+    with h5py.File(part, "r+") as h5:
+        status = h5["status"]
+        status[3] = b"failed" if status.dtype.kind == "S" else "failed"
+    refused = subprocess.run([*BOGIE, "gsa", str(study), "-o", str(output)], capture_output=True,
+                             text=True, timeout=300)
+    assert refused.returncode == 2, refused.stderr
+    assert "--retry-failed" in refused.stderr and "row 3" in refused.stderr
+    assert "Traceback" not in refused.stderr
+    _invoke("gsa", study, "-o", output, "--retry-failed")
+    retried = read_gsa(output)
+    for label, table in reference["indices"].items():
+        for key in ("first_order", "total_order"):
+            np.testing.assert_array_equal(retried["indices"][label][key], table[key])
