@@ -753,19 +753,22 @@ def _write_static_approach(states, model: Any) -> None:
     stays as integrated (it restarts runs); the attribute ``static_approach`` [m] of
     ``vertical_displacement`` says by how much.
     """
+    for name, approach in static_approaches(model).items():
+        if name in states and "vertical_displacement" in states[name]:
+            states[name]["vertical_displacement"].attrs["static_approach"] = approach
+            states[name]["vertical_displacement"].attrs["static_approach_units"] = "m"
+
+
+def static_approaches(model: Any) -> dict[str, float]:
+    """``{wheelset: static approach delta_0 [m]}`` of the wheelsets on elastic table contact
+    (what :func:`_write_static_approach` stores; ``wear_in_run`` shows the same)."""
     from bogie_cli.vehicle.codes import C_DELTA0, CM_ELASTIC_TABLE
 
     coi = np.asarray(model.arrays["coi"])
     cof = np.asarray(model.arrays["cof"])
     names = model.topology.body_names
-    for c in range(coi.shape[0]):
-        if int(coi[c, 1]) != CM_ELASTIC_TABLE:
-            continue
-        name = names[int(coi[c, 0])]
-        if name in states and "vertical_displacement" in states[name]:
-            states[name]["vertical_displacement"].attrs["static_approach"] = float(
-                cof[c, C_DELTA0])
-            states[name]["vertical_displacement"].attrs["static_approach_units"] = "m"
+    return {names[int(coi[c, 0])]: float(cof[c, C_DELTA0]) for c in range(coi.shape[0])
+            if int(coi[c, 1]) == CM_ELASTIC_TABLE}
 
 
 def _write_output(h5, output: Any, tables: Any, model: Any) -> None:

@@ -139,18 +139,13 @@ class _RunView:
     def _static_approach(self, model: Any) -> None:
         """``static_approach`` on the elastic table contact wheelsets (as
         ``simulation._write_static_approach``) [m]."""
-        from bogie_cli.vehicle.codes import C_DELTA0, CM_ELASTIC_TABLE
+        from bogie_cli.simulation import static_approaches
 
-        coi = np.asarray(model.arrays["coi"])
-        cof = np.asarray(model.arrays["cof"])
-        names = model.topology.body_names
-        for c in range(coi.shape[0]):
-            if int(coi[c, 1]) != CM_ELASTIC_TABLE:
-                continue
-            key = f"{names[int(coi[c, 0])]}/vertical_displacement"
+        for name, approach in static_approaches(model).items():
+            key = f"{name}/vertical_displacement"
             if key in self._states:
                 values, attrs = self._states[key]
-                self._states[key] = (values, {**attrs, "static_approach": float(cof[c, C_DELTA0]),
+                self._states[key] = (values, {**attrs, "static_approach": approach,
                                               "static_approach_units": "m"})
 
     @property

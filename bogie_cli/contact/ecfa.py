@@ -241,6 +241,27 @@ class ContactSearchSettings:
 # ---------------------------------------------------------------------------------------------
 
 
+@njit(cache=True, inline="always")
+def _spline_interval_nb(knots, x):
+    """Index ``i`` of the knot interval [knots[i], knots[i + 1]] holding ``x`` (clamped to the
+    first/last interval outside the knots) [-]."""
+    n = knots.size
+    if x <= knots[0]:
+        return 0
+    if x >= knots[n - 1]:
+        return n - 2
+    # Guess from a uniform spacing (exact for resampled profiles), then walk to the interval:
+    # O(1) for uniform knots, still correct for any increasing knots.
+    i = int((x - knots[0]) / (knots[n - 1] - knots[0]) * (n - 1))
+    if i > n - 2:
+        i = n - 2
+    while i < n - 2 and knots[i + 1] <= x:
+        i += 1
+    while i > 0 and knots[i] > x:
+        i -= 1
+    return i
+
+
 @njit(cache=True)
 def spline_eval_nb(knots, coefficients, x):
     """Value, first and second derivative of a cubic spline at ``x``.
@@ -261,21 +282,7 @@ def spline_eval_nb(knots, coefficients, x):
     tuple of float
         ``(h, dh/dx, d2h/dx2)`` [m], [-], [1/m].
     """
-    n = knots.size
-    if x <= knots[0]:
-        i = 0
-    elif x >= knots[n - 1]:
-        i = n - 2
-    else:
-        # Guess from a uniform spacing (exact for resampled profiles), then walk to the
-        # interval: O(1) for uniform knots, still correct for any increasing knots.
-        i = int((x - knots[0]) / (knots[n - 1] - knots[0]) * (n - 1))
-        if i > n - 2:
-            i = n - 2
-        while i < n - 2 and knots[i + 1] <= x:
-            i += 1
-        while i > 0 and knots[i] > x:
-            i -= 1
+    i = _spline_interval_nb(knots, x)
     dx = x - knots[i]
     c0 = coefficients[0, i]
     c1 = coefficients[1, i]
@@ -723,19 +730,7 @@ def _station_gap_nb(centre, rot, wheel_offset, rail_y, rail_z, inclination, whee
 def _spline_value_nb(knots, coefficients, x):
     """The value ``h`` of :func:`spline_eval_nb` (same interval, same arithmetic), inlined into
     the probe's loop: a call per evaluation cost about as much as the evaluation [m]."""
-    n = knots.size
-    if x <= knots[0]:
-        i = 0
-    elif x >= knots[n - 1]:
-        i = n - 2
-    else:
-        i = int((x - knots[0]) / (knots[n - 1] - knots[0]) * (n - 1))
-        if i > n - 2:
-            i = n - 2
-        while i < n - 2 and knots[i + 1] <= x:
-            i += 1
-        while i > 0 and knots[i] > x:
-            i -= 1
+    i = _spline_interval_nb(knots, x)
     dx = x - knots[i]
     return ((coefficients[0, i] * dx + coefficients[1, i]) * dx + coefficients[2, i]) * dx \
         + coefficients[3, i]

@@ -50,21 +50,26 @@ def test_signals_outside_the_list_do_not_move_the_command(law):
     assert moved == set(used)
 
 
-def test_skyhook_dampers_sample_two_signals_on_their_old_noise_channels(tmp_path):
+def _skyhook_model(tmp_path, **semi_active):
+    """Model A with MR dampers in z under skyhook (extra ``semi_active`` entries)."""
     from bogie_cli.config.scenario import load_scenario
     from bogie_cli.simulation import build_model
 
     vehicle = yaml.safe_load((REPO / "scenarios/vehicles/manchester_passenger.yaml").read_text())
     vehicle = vehicle["vehicle"]
     vehicle["semi_active"] = [{"directions": ["z"], "law": "skyhook",
-                               "damper_model": "bouc_wen",
-                               "sensor": {"velocity_noise": 1e-3}}]
+                               "damper_model": "bouc_wen", **semi_active}]
     path = tmp_path / "mr.yaml"
     path.write_text(yaml.safe_dump({
         "name": "mr", "vehicle": vehicle, "speed": 55.556, "distance": 60.0, "seed": 1,
         "track": str(REPO / "scenarios/tracks/tangent_erri_low.yaml"),
         "solver": {"time_step": 1.0e-3}, "post": {"settle_distance": 10.0}}))
     model, _ = build_model(load_scenario(path))
+    return model
+
+
+def test_skyhook_dampers_sample_two_signals_on_their_old_noise_channels(tmp_path):
+    model = _skyhook_model(tmp_path, sensor={"velocity_noise": 1e-3})
     rows = model.topology.sensor_rows
     controllers = model.topology.controllers
     assert len(controllers) == 8 and len(rows) == 2 * len(controllers)
@@ -78,21 +83,10 @@ def test_skyhook_dampers_sample_two_signals_on_their_old_noise_channels(tmp_path
 def test_batch_integration_refuses_controlled_elements(tmp_path):
     # The batch integrator has no per-step controller update, so a batch of semi-active designs
     # would run with frozen dampers: it is refused, naming the field.
-    from bogie_cli.config.scenario import load_scenario
     from bogie_cli.engine.simulate import run_batch
     from bogie_cli.errors import InputError
-    from bogie_cli.simulation import build_model
 
-    vehicle = yaml.safe_load((REPO / "scenarios/vehicles/manchester_passenger.yaml").read_text())
-    vehicle = vehicle["vehicle"]
-    vehicle["semi_active"] = [{"directions": ["z"], "law": "skyhook",
-                               "damper_model": "bouc_wen"}]
-    path = tmp_path / "mr.yaml"
-    path.write_text(yaml.safe_dump({
-        "name": "mr", "vehicle": vehicle, "speed": 55.556, "distance": 60.0, "seed": 1,
-        "track": str(REPO / "scenarios/tracks/tangent_erri_low.yaml"),
-        "solver": {"time_step": 1.0e-3}, "post": {"settle_distance": 10.0}}))
-    model, _ = build_model(load_scenario(path))
+    model = _skyhook_model(tmp_path)
     with pytest.raises(InputError, match="controlled") as error:
         run_batch([model, model], 55.556, 0.1)
     assert error.value.field == "vehicle.semi_active"
