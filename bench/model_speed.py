@@ -14,19 +14,11 @@ Run: NUMBA_CACHE_DIR=.numba_cache .venv/bin/python bench/model_speed.py
 Before/after: the same script on another checkout, e.g. ``git worktree add /tmp/base HEAD``
 and ``PYTHONPATH=/tmp/base NUMBA_CACHE_DIR=/tmp/base/.numba_cache .venv/bin/python
 bench/model_speed.py`` (the package on PYTHONPATH is used; the scenarios are this checkout's).
-
-Interleaved before/after on a loaded machine: ``bench/model_speed.py --against /other/checkout
-[--rounds 4]`` runs the models B (250 km/h) and C cases only, alternating fresh processes of
-the other checkout's package (its own ``.numba_cache``) and this one's, each the best of 3
-runs by CPU time; it prints every figure with the load average, then the best and median
-per checkout and their ratio (alternation spreads a change of the machine's load over both).
 """
 
 from __future__ import annotations
 
 import os
-import statistics
-import subprocess
 import sys
 import time
 from concurrent.futures import ProcessPoolExecutor
@@ -157,41 +149,5 @@ def main() -> None:
               f"{cpu_one / cpu_two:.2f}); load average {os.getloadavg()[0]:.1f}")
 
 
-def _one_best(index: int, repeats: int = 3) -> None:
-    """Print the best CPU real-time factor of ``CASES[index]`` over ``repeats`` runs."""
-    label, path, speed = CASES[index]
-    best = max(simulated / cpu for simulated, _, cpu, *_ in
-               (_one(path, speed) for _ in range(repeats)))
-    print(f"{best:.3f} {os.getloadavg()[0]:.1f}")
-
-
-def _against(other: Path, rounds: int) -> None:
-    """Alternate processes of ``other``'s package and this checkout's (module docstring)."""
-    figures: dict = {}
-    for _ in range(rounds):
-        for name, root in (("other", other), ("this", REPO)):
-            for index in (2, 3):
-                env = dict(os.environ, PYTHONPATH=str(root),
-                           NUMBA_CACHE_DIR=str(root / ".numba_cache"))
-                line = subprocess.run([sys.executable, __file__, "--one", str(index)], env=env,
-                                      capture_output=True, text=True, check=True).stdout
-                rtf, load = (float(v) for v in line.split()[-2:])
-                figures.setdefault((index, name), []).append(rtf)
-                print(f"{name:5s} {root}: {CASES[index][0]:20s} CPU real-time factor {rtf:6.1f}"
-                      f" (load average {load:.1f})", flush=True)
-    for index in (2, 3):
-        this, that = figures[(index, "this")], figures[(index, "other")]
-        print(f"{CASES[index][0]:20s} best {max(this):6.1f} vs {max(that):6.1f} (ratio "
-              f"{max(this) / max(that):.3f}), median {statistics.median(this):6.1f} vs "
-              f"{statistics.median(that):6.1f} (ratio "
-              f"{statistics.median(this) / statistics.median(that):.3f}) [this vs other]")
-
-
 if __name__ == "__main__":
-    if "--one" in sys.argv:
-        _one_best(int(sys.argv[sys.argv.index("--one") + 1]))
-    elif "--against" in sys.argv:
-        rounds = int(sys.argv[sys.argv.index("--rounds") + 1]) if "--rounds" in sys.argv else 4
-        _against(Path(sys.argv[sys.argv.index("--against") + 1]).resolve(), rounds)
-    else:
-        main()
+    main()

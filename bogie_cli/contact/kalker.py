@@ -183,27 +183,17 @@ def kalker_coefficients_nb(axis_ratio, poisson_ratio, table):
     )
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True)
 def _nu_interpolated(table, case, row, weight, coefficient, w0, w1, w2):
-    """1/C through nu = 0, 0.25, 0.5 (Lagrange weights w0..w2) of the g-interpolated rows.
-
-    ``1/C = w0/v0 + w1/v1 + w2/v2`` is evaluated over the common denominator, ``C = v0 v1 v2
-    / (w0 v1 v2 + w1 v0 v2 + w2 v0 v1)``: one division instead of four (Kalker's coefficients
-    took 31 of the 140 ns of a Polach evaluation in the time loop, mostly these divisions).
-    Algebraically the same; the rounding differs by a few units in the last place (all v > 0,
-    the weights sum to 1 with |w| <= 1 for 0 <= nu <= 0.5, so nothing cancels).
-    """
-    v0 = (1.0 - weight) * table[case, row, coefficient, 0] + weight * table[
-        case, row + 1, coefficient, 0
-    ]
-    v1 = (1.0 - weight) * table[case, row, coefficient, 1] + weight * table[
-        case, row + 1, coefficient, 1
-    ]
-    v2 = (1.0 - weight) * table[case, row, coefficient, 2] + weight * table[
-        case, row + 1, coefficient, 2
-    ]
-    v12 = v1 * v2
-    return v0 * v12 / (w0 * v12 + (w1 * v2 + w2 * v1) * v0)
+    """1/C through nu = 0, 0.25, 0.5 (Lagrange weights w0..w2) of the g-interpolated rows."""
+    inverse = 0.0
+    for column in range(3):
+        value = (1.0 - weight) * table[case, row, coefficient, column] + weight * table[
+            case, row + 1, coefficient, column
+        ]
+        lagrange = w0 if column == 0 else (w1 if column == 1 else w2)
+        inverse += lagrange / value
+    return 1.0 / inverse
 
 
 def kalker_coefficients(axis_ratio, poisson_ratio):

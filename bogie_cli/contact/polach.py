@@ -36,7 +36,7 @@ from numba import njit
 
 from bogie_cli.contact.kalker import KALKER_TABLE_E3, kalker_coefficients_nb
 
-__all__ = ["polach_nb", "polach_ellipse_nb", "polach", "falling_friction"]
+__all__ = ["polach_nb", "polach", "falling_friction"]
 
 
 @njit(cache=True)
@@ -122,109 +122,38 @@ def polach_nb(
     """
     a = semi_axis_x
     b = semi_axis_y
-    if not (a > 0.0 and b > 0.0):
+    q = normal_force
+    if not (a > 0.0 and b > 0.0 and q > 0.0 and friction > 0.0):
         return 0.0, 0.0, 0.0
-    return polach_ellipse_nb(a, b, math.sqrt(a * b), normal_force, friction, xi, eta, phi,
-                             shear_modulus, poisson_ratio, reduction_adhesion, reduction_slip,
-                             ratio_limit, decay, speed, table)
-
-
-@njit(cache=True, inline="always")
-def polach_ellipse_nb(
-    a,
-    b,
-    root_ab,
-    q,
-    friction,
-    xi,
-    eta,
-    phi,
-    shear_modulus,
-    poisson_ratio,
-    reduction_adhesion,
-    reduction_slip,
-    ratio_limit,
-    decay,
-    speed,
-    table,
-):
-    """:func:`polach_nb` with ``sqrt(a b)`` supplied (the caller has it for Kalker's linear
-    coefficients); no check of ``a, b > 0``.
-
-    The same equations as the module docstring, arranged for the time loop: each quotient
-    that several terms share is one reciprocal (``1/s_C``, ``1/(Q mu)``), the resultant
-    creepage without spin is not recomputed when spin does not enlarge the lateral one, the
-    falling-friction exponential is skipped when ``B = 0`` (it is exactly 1 then), and
-    ``sqrt((1 - delta^2)^3)`` is ``(1 - delta^2) sqrt(1 - delta^2)``. Against the direct
-    evaluation the rounding differs by a few units in the last place (bench/creep_laws.py
-    prints the largest relative difference over a grid).
-
-    Parameters
-    ----------
-    a : float
-        Semi-axis in the rolling direction, > 0 [m].
-    b : float
-        Lateral semi-axis, > 0 [m].
-    root_ab : float
-        ``sqrt(a b)`` [m].
-    q : float
-        Normal force [N].
-    friction, xi, eta, phi, shear_modulus, poisson_ratio, reduction_adhesion, reduction_slip
-        As :func:`polach_nb` [-, -, -, 1/m, Pa, -, -, -].
-    ratio_limit, decay, speed, table
-        As :func:`polach_nb` [-, s/m, m/s, -].
-
-    Returns
-    -------
-    tuple of float
-        ``(Fx [N], Fy [N], Mz [N m])``; ``Mz`` is 0.
-    """
-    if not (q > 0.0 and friction > 0.0):
-        return 0.0, 0.0, 0.0
-    ratio = a / b
-    c11, c22, c23 = kalker_coefficients_nb(ratio, poisson_ratio, table)
+    c11, c22, c23 = kalker_coefficients_nb(a / b, poisson_ratio, table)
     eta_c = eta + phi * a
-    spin_combined = abs(eta_c) > abs(eta)
-    if not spin_combined:
+    if abs(eta_c) <= abs(eta):
         eta_c = eta
-    xx = xi * xi
-    s_c = math.sqrt(xx + eta_c * eta_c)
+    s_c = math.sqrt(xi * xi + eta_c * eta_c)
     if s_c <= 0.0:
         return 0.0, 0.0, 0.0
-    if decay == 0.0:
-        # exp(-0 w) is exactly 1: the same value as falling_friction without the exp
-        mu = friction * ((1.0 - ratio_limit) + ratio_limit)
-    else:
-        mu = falling_friction(friction, speed * s_c, ratio_limit, decay)
-    qmu = q * mu
-    per_qmu = 1.0 / qmu
-    per_sc = 1.0 / s_c
+    mu = falling_friction(friction, speed * s_c, ratio_limit, decay)
     # forces from longitudinal and lateral creepage
+    s = math.sqrt(xi * xi + eta * eta)
     fx = 0.0
     fy = 0.0
-    s2 = xx + eta * eta
-    if s2 > 0.0:
-        # c_jj s_C = sqrt((C11 xi)^2 + (C22 eta)^2) s_C / s, and s = s_C without combined spin
-        weighted = math.sqrt(c11 * c11 * xx + c22 * c22 * (eta * eta))
-        if spin_combined:
-            weighted *= s_c / math.sqrt(s2)
-        eps = 0.25 * shear_modulus * math.pi * a * b * weighted * per_qmu
+    if s > 0.0:
+        c_jj = math.sqrt((c11 * xi / s) ** 2 + (c22 * eta / s) ** 2)
+        eps = 0.25 * shear_modulus * math.pi * a * b * c_jj * s_c / (q * mu)
         ka = reduction_adhesion * eps
-        force = (2.0 / math.pi) * qmu * (ka / (1.0 + ka * ka)
-                                          + math.atan(reduction_slip * eps)) * per_sc
-        fx = -force * xi
-        fy = -force * eta
+        force = 2.0 * q * mu / math.pi * (ka / (1.0 + ka * ka) + math.atan(reduction_slip * eps))
+        fx = -force * xi / s_c
+        fy = -force * eta / s_c
     # lateral force from spin
     if phi != 0.0:
-        shape = 1.0 + 6.3 * (1.0 - math.exp(-ratio))
-        eps_m = 8.0 / 3.0 * shear_modulus * b * root_ab * c23 * s_c * per_qmu / shape
+        shape = 1.0 + 6.3 * (1.0 - math.exp(-a / b))
+        eps_m = 8.0 / 3.0 * shear_modulus * b * math.sqrt(a * b) * c23 * s_c / (q * mu * shape)
         e2 = eps_m * eps_m
         delta = (e2 - 1.0) / (e2 + 1.0)
-        d2 = delta * delta
-        rest = max(0.0, 1.0 - d2)
-        k_m = abs(eps_m) * (d2 * delta / 3.0 - d2 / 2.0 + 1.0 / 6.0) - rest * math.sqrt(
-            rest) / 3.0
-        fy += 9.0 / 16.0 * a * qmu * k_m * shape * phi * per_sc
+        k_m = abs(eps_m) * (delta**3 / 3.0 - delta**2 / 2.0 + 1.0 / 6.0) - math.sqrt(
+            max(0.0, 1.0 - delta * delta) ** 3
+        ) / 3.0
+        fy += 9.0 / 16.0 * a * q * mu * k_m * shape * phi / s_c
     return fx, fy, 0.0
 
 

@@ -50,7 +50,7 @@ from collections import namedtuple
 import numpy as np
 from numba import njit
 
-from bogie_cli.contact.polach import polach_ellipse_nb
+from bogie_cli.contact.polach import polach_nb
 from bogie_cli.contact.saturation import johnson_vermeulen_factor
 from bogie_cli.control.dampers import (
     N_DAMPER_STATES,
@@ -525,16 +525,11 @@ def _creep_forces(ktab, law, p, a, b, normal, xi, eta, phi, speed, c11, c22, c23
     fy = -f22 * eta - f23 * phi
     mz = f23 * eta - f33 * phi
     if law == LAW_POLACH:
-        lin2 = fx * fx + fy * fy
-        if not (a > 0.0 and b > 0.0):
-            return 0.0, 0.0, 0.0
-        fx, fy, _ = polach_ellipse_nb(a, b, cc, normal, p[C_MU], xi, eta, phi, g, p[C_NU],
-                                      p[C_KA], p[C_KS], p[C_PA], p[C_PB], speed, ktab)
-        # One square root for the ratio |F| / |F_linear| (it differs from the quotient of two
-        # roots by round-off).
-        sat2 = fx * fx + fy * fy
-        if sat2 < lin2:
-            mz *= math.sqrt(sat2 / lin2)
+        lin = math.sqrt(fx * fx + fy * fy)
+        fx, fy, _ = polach_nb(a, b, normal, p[C_MU], xi, eta, phi, g, p[C_NU], p[C_KA],
+                              p[C_KS], p[C_PA], p[C_PB], speed, ktab)
+        if lin > 0.0:
+            mz *= min(1.0, math.sqrt(fx * fx + fy * fy) / lin)
     elif law != LAW_LINEAR:
         f = johnson_vermeulen_factor(math.sqrt(fx * fx + fy * fy), normal, p[C_MU])
         fx *= f
@@ -590,8 +585,7 @@ def _second_patch_full(ctab, ctg, ktab, law, flags, p, side, i, w, vx, vy, vz, v
     normal_approach = approach * cos2
     rate = (slope * (vy - dal - sigma * 0.5 * dgd) - vzw) * cos2
     weight = 1.0 - approach / reach
-    n2 = weight * max(_val(ctab, CT2_K_L + side, i, w) * normal_approach
-                      * math.sqrt(normal_approach)
+    n2 = weight * max(_val(ctab, CT2_K_L + side, i, w) * normal_approach**1.5
                       + p[C_CN] * rate, 0.0)
     xi = (-sigma * kap * b2 + vx / speed - sigma * b2 * vps / speed - (r2 - r0) / r0
           - r2 * vth / speed)
@@ -716,9 +710,9 @@ def _elastic_table_contact(coi, cof, bod, bst, ctab, ctg, ktab, c, speed, full, 
     nl = 0.0
     nr = 0.0
     if appl > 0.0:
-        nl = max(_val(ctab, CT_K_L, il, wl) * (appl * math.sqrt(appl)) + p[C_CN] * ratel, 0.0)
+        nl = max(_val(ctab, CT_K_L, il, wl) * appl**1.5 + p[C_CN] * ratel, 0.0)
     if appr > 0.0:
-        nr = max(_val(ctab, CT_K_R, ir, wr) * (appr * math.sqrt(appr)) + p[C_CN] * rater, 0.0)
+        nr = max(_val(ctab, CT_K_R, ir, wr) * appr**1.5 + p[C_CN] * rater, 0.0)
     if appl > p[C_DMAX] or appr > p[C_DMAX]:
         yabs = math.inf
     # Creepages in each contact plane (thesis Eq. 15; the lateral one includes the contact
@@ -734,14 +728,13 @@ def _elastic_table_contact(coi, cof, bod, bst, ctab, ctg, ktab, c, speed, full, 
     if (flags & FLAG_SPIN) != 0:
         spl = (vps + speed * kap) / speed * cos_l - sin_l / r0
         spr = (vps + speed * kap) / speed * cos_r + sin_r / r0
+    cube_l = nl ** (1.0 / 3.0)
+    cube_r = nr ** (1.0 / 3.0)
     if (flags & FLAG_STATIC_CREEP) != 0:
         # Constant coefficients (model A's): the ellipse of the static wheel load; the
         # saturation still sees the current normal force.
         cube_l = (p[C_QS] / cos_l) ** (1.0 / 3.0)
         cube_r = (p[C_QS] / cos_r) ** (1.0 / 3.0)
-    else:
-        cube_l = nl ** (1.0 / 3.0)
-        cube_r = nr ** (1.0 / 3.0)
     fxl, fyl, mzl = _creep_forces(
         ktab, law, p, _val(ctab, CT_A_L, il, wl) * cube_l, _val(ctab, CT_B_L, il, wl) * cube_l, nl,
         xil, etal, spl, speed, _val(ctab, CT_C11_L, il, wl), _val(ctab, CT_C22_L, il, wl),
